@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "fdyn/aero/airfoil.hpp"
 #include "fdyn/aero/interference.hpp"
 #include "fdyn/aero/lifting_surface.hpp"
 
@@ -199,6 +200,7 @@ TEST(AeroSurface, StallFromSectionAndPostStallBlend) {
   p.cd90 = 1.2;
   p.post_stall_start = deg2rad(18);
   p.post_stall_width = deg2rad(12);
+  p.finalize();  // derived data (the strip table) follow the changed parameters
   // Flow from above at 90 deg: flat plate, no lift, drag cd90.
   AirframeKinematics k;
   k.v_air_b = Vec3(0, 10, 0);
@@ -250,6 +252,66 @@ TEST(AeroInterference, DatcomDownwashAndSidewash) {
   s.z_wing = -0.6;  // high wing
   const double sw = datcom_sidewash_factor(s);
   EXPECT_NEAR(sw, 0.724 + 3.06 * 2.5 / 13 / 2 + 0.4 * (-0.6) / 1.6 + 0.009 * 6, 1e-12);
+}
+
+// Tabulated strip solution (the default, LiftingSurfaceParams::strip_table_step = 0.1 deg) against
+// the exact induced-angle solve (solve_strip, iterated to 1e-12 rad) at 36001 angles over
+// -180..180 deg that are off the table grid. Reference: the exact solve. Tolerances: in the
+// attached range the solution is linear in alpha, so the interpolation is exact to round-off
+// (1e-9); elsewhere the error is confined to cells holding a section-table breakpoint or the
+// post-stall blend: |d c_ya|, |d c_d|, |d c_m| <= 3e-3 (measured 2.7e-3 at the NACA 2412 negative
+// stall, 1.9e-3 NACA 0012, 1.0e-3 for the blend; the section data's own uncertainty is +-3 % in
+// the attached range, +-20 % past stall), |d alpha_i| <= 2e-4 rad.
+TEST(AeroSurface, TabulatedStripSolutionMatchesExactSolve) {
+  const std::filesystem::path dir = std::filesystem::path(FDYN_SOURCE_DIR) / "data/airfoils";
+  struct Case {
+    const char* name;
+    AirfoilPtr airfoil;
+    double cd90;
+  } cases[] = {{"naca2412 table", load_airfoil(dir / "naca2412.yaml"), 0.0},
+               {"naca0012 table", load_airfoil(dir / "naca0012.yaml"), 0.0},
+               {"linear + post-stall blend", make_linear_airfoil(kA0, deg2rad(-2.0), deg2rad(15.0), 0.006, 0.004), 1.25}};
+  for (const Case& c : cases) {
+    LiftingSurfaceParams p = wing();
+    p.airfoil = c.airfoil;
+    if (c.cd90 > 0.0) {
+      p.cd90 = c.cd90;
+      p.post_stall_start = deg2rad(30.0);
+      p.post_stall_width = deg2rad(25.0);
+    }
+    p.finalize();
+    ASSERT_FALSE(p.strip_table.empty());
+    double worst_c = 0.0, worst_ai = 0.0, worst_attached = 0.0;
+    for (int k = 0; k <= 36000; ++k) {
+      const double alpha = deg2rad(-180.0 + 0.01 * k + 0.0037);
+      if (alpha > kPi) break;
+      const StripSolution e = solve_strip(p, alpha), t = p.strip_table(alpha);
+      const double dc = std::max({std::abs(e.cl - t.cl), std::abs(e.cd_section - t.cd_section), std::abs(e.cm - t.cm)});
+      worst_c = std::max(worst_c, dc);
+      worst_ai = std::max(worst_ai, std::abs(e.alpha_i - t.alpha_i));
+      if (std::abs(alpha) < deg2rad(6.0)) worst_attached = std::max(worst_attached, std::abs(e.cl - t.cl));
+    }
+    EXPECT_LE(worst_c, 3e-3) << c.name;
+    EXPECT_LE(worst_ai, 2e-4) << c.name;
+    if (c.cd90 > 0.0) {
+      EXPECT_LE(worst_attached, 1e-9) << c.name;  // linear section: exact
+    }
+  }
+}
+
+// The whole surface with the table and with the exact solve: lift coefficient within the table
+// tolerance above at attached and stalled angles (same reference and reasoning).
+TEST(AeroSurface, TabulatedSurfaceLoadsMatchExactSolve) {
+  LiftingSurfaceParams exact = wing();
+  exact.strip_table_step = 0.0;
+  exact.finalize();
+  const LiftingSurfaceParams tab = wing();
+  EXPECT_TRUE(exact.strip_table.empty());
+  for (double a_deg : {-90.0, -30.0, -5.0, 0.0, 3.0, 10.0, 14.0, 20.0, 45.0, 120.0}) {
+    const double a = deg2rad(a_deg);
+    EXPECT_NEAR(lift_coefficient(tab, a), lift_coefficient(exact, a), 2e-3) << a_deg;
+  }
+  EXPECT_NEAR(lift_coefficient(tab, deg2rad(3.0)), lift_coefficient(exact, deg2rad(3.0)), 1e-9);
 }
 
 }  // namespace

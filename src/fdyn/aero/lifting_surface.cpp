@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fdyn/math/fast_trig.hpp"
+
 namespace fdyn {
 
 namespace {
@@ -17,6 +19,9 @@ constexpr double kInducedAngleTolerance = 1e-12;
 //! Secant slopes dg/d(ai) outside [min, max] x the attached slope fall back to the attached
 //! slope (deep stall with a steep c_l drop, or coincident points).
 constexpr double kSecantSlopeMin = 0.2, kSecantSlopeMax = 5.0;
+//! [rad] coarsest strip-table step accepted (2 deg: beyond, the interpolation error near stall
+//! exceeds the section data's own uncertainty).
+constexpr double kMaxStripTableStep = 2.0 * kPi / 180.0;
 
 //! std::remainder(a, 2 pi) with a fast path: for |a| <= pi the remainder is a itself (the
 //! quotient rounds to 0, ties to even), so the result is bit-identical and the slow libm call
@@ -119,6 +124,17 @@ void LiftingSurfaceParams::finalize() {
     const double z = symmetric ? 0.5 * span * eta : span * eta;
     strip_pos_b[i] = position_b + z * z_roll;
   }
+  strip_table = StripSolutionTable{};
+  if (!(strip_table_step >= 0.0) || strip_table_step > kMaxStripTableStep)
+    throw InputError("lifting surface '" + name + "': strip_table_step must be 0 (exact solve) .. 2 deg");
+  if (strip_table_step > 0.0) {
+    const int cells = static_cast<int>(std::ceil(2.0 * kPi / strip_table_step));
+    strip_table.step = 2.0 * kPi / cells;  // an integer number of cells over [-pi, pi]
+    strip_table.inv_step = 1.0 / strip_table.step;
+    strip_table.node.resize(static_cast<std::size_t>(cells) + 1);
+    for (int k = 0; k <= cells; ++k)
+      strip_table.node[static_cast<std::size_t>(k)] = solve_strip(*this, -kPi + k * strip_table.step);
+  }
   for (auto& c : controls) {
     if (c.tau <= 0.0) c.tau = flap_effectiveness(c.chord_ratio);
     if (!(c.eta_inner >= 0.0 && c.eta_outer <= 1.0 && c.eta_inner < c.eta_outer))
@@ -126,12 +142,47 @@ void LiftingSurfaceParams::finalize() {
   }
 }
 
+StripSolution solve_strip(const LiftingSurfaceParams& p, double alpha) {
+  // Induced angle: solve g(ai) = ai - cl(alpha - ai) / (e pi lambda) = 0.
+  const double piea = kPi * p.oswald * p.aspect_ratio;
+  const double slope_g = 1.0 + p.lift_slope_2d / piea;  // dg/d(alpha_i) in attached flow
+  StripAngle sa;
+  sa.alpha = alpha;
+  double ai = 0.0;
+  SectionCoefficients sc = section(p, sa, 0.0);
+  double g = ai - sc.cl / piea;
+  double ai_prev = 0.0, g_prev = 0.0;
+  for (int it = 1; it < kInducedAngleMaxEvaluations && std::abs(g) > kInducedAngleTolerance; ++it) {
+    double slope = slope_g;
+    if (it > 1) {
+      const double sec = (g - g_prev) / (ai - ai_prev);
+      if (sec >= kSecantSlopeMin * slope_g && sec <= kSecantSlopeMax * slope_g) slope = sec;
+    }
+    ai_prev = ai;
+    g_prev = g;
+    ai -= g / slope;
+    sc = section(p, sa, ai);
+    g = ai - sc.cl / piea;
+  }
+  return StripSolution{sc.cl, sc.cd, sc.cm, ai};
+}
+
+StripSolution StripSolutionTable::operator()(double alpha) const {
+  const double x = (alpha + kPi) * inv_step;
+  const int last = static_cast<int>(node.size()) - 2;
+  const int k = std::clamp(static_cast<int>(x), 0, last);
+  const double w = std::clamp(x - k, 0.0, 1.0);
+  const StripSolution& a = node[static_cast<std::size_t>(k)];
+  const StripSolution& b = node[static_cast<std::size_t>(k) + 1];
+  return StripSolution{a.cl + w * (b.cl - a.cl), a.cd_section + w * (b.cd_section - a.cd_section),
+                       a.cm + w * (b.cm - a.cm), a.alpha_i + w * (b.alpha_i - a.alpha_i)};
+}
+
 SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f) {
   SurfaceResult res;
   const Vec3 x_s = p.axes_b.col(0), y_s = p.axes_b.col(1), z_s = p.axes_b.col(2);
   const double strip_area = p.area / p.strips;
   const double piea = kPi * p.oswald * p.aspect_ratio;
-  const double slope_g = 1.0 + p.lift_slope_2d / piea;  // dg/d(alpha_i) in attached flow
   double cl_sum = 0.0;
   for (int i = 0; i < p.strips; ++i) {
     const Vec3& pos = p.strip_pos_b[i];
@@ -149,7 +200,7 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
     const double V2 = u * u + wn * wn;  // the spanwise component carries no load (no sweep)
     if (V2 < 1e-12) continue;
     const double V = std::sqrt(V2);
-    double alpha = std::atan2(-wn, u) + f.alpha_shift;
+    double alpha = atan2_fast(-wn, u) + f.alpha_shift;
     const double side = p.strip_eta[i] >= 0.0 ? 1.0 : -1.0;
     const double aeta = std::abs(p.strip_eta[i]);
     for (const auto& c : p.controls) {
@@ -158,27 +209,10 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
       alpha += c.tau * d * (c.antisymmetric ? side : 1.0);
     }
     alpha = wrap_pi(alpha);
-    // Induced angle: solve g(ai) = ai - cl(alpha - ai) / (e pi lambda) = 0.
-    StripAngle sa;
-    sa.alpha = alpha;
-    double ai = 0.0;
-    SectionCoefficients sc = section(p, sa, 0.0);
-    double g = ai - sc.cl / piea;
-    double ai_prev = 0.0, g_prev = 0.0;
-    for (int it = 1; it < kInducedAngleMaxEvaluations && std::abs(g) > kInducedAngleTolerance; ++it) {
-      double slope = slope_g;
-      if (it > 1) {
-        const double sec = (g - g_prev) / (ai - ai_prev);
-        if (sec >= kSecantSlopeMin * slope_g && sec <= kSecantSlopeMax * slope_g) slope = sec;
-      }
-      ai_prev = ai;
-      g_prev = g;
-      ai -= g / slope;
-      sc = section(p, sa, ai);
-      g = ai - sc.cl / piea;
-    }
-    const double cl = sc.cl;
-    const double cd = std::max(p.cxa0 + p.k_profile * cl * cl, sc.cd) + cl * cl / piea;
+    const StripSolution st = p.strip_table.empty() ? solve_strip(p, alpha) : p.strip_table(alpha);
+    const double ai = st.alpha_i;
+    const double cl = st.cl;
+    const double cd = std::max(p.cxa0 + p.k_profile * cl * cl, st.cd_section) + cl * cl / piea;
     res.max_alpha_eff = std::max(res.max_alpha_eff, std::abs(wrap_pi(alpha - ai - p.alpha0)));
     const double qS = 0.5 * k.density * V2 * strip_area * p.q_ratio;
     // Lift perpendicular to the in-plane flow, drag along it (surface frame components).
@@ -186,7 +220,7 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
     const double fy = qS * (cl * u - cd * wn) / V;
     const Vec3 F = fx * x_s + fy * y_s;
     res.loads.force_b += F;
-    res.loads.moment_b += (pos - k.cg_b).cross(F) + (qS * p.chord * sc.cm) * z_s;
+    res.loads.moment_b += (pos - k.cg_b).cross(F) + (qS * p.chord * st.cm) * z_s;
     res.lift += fy;
     cl_sum += cl;
   }
@@ -212,7 +246,7 @@ AirfoilPtr read_airfoil_spec(const ConfigNode& n, AirfoilFileLoader loader) {
 LiftingSurfaceParams read_lifting_surface(const ConfigNode& n, const std::vector<std::string>& channels,
                                           AirfoilFileLoader loader) {
   n.expect_keys({"area", "span", "aspect_ratio", "oswald", "airfoil", "position", "incidence", "dihedral",
-                 "q_ratio", "symmetric", "strips", "cxa0", "k", "controls", "post_stall"});
+                 "q_ratio", "symmetric", "strips", "cxa0", "k", "controls", "post_stall", "strip_table_step"});
   LiftingSurfaceParams p;
   p.name = n.field();
   p.area = n["area"].positive(Dim::area);
@@ -228,6 +262,7 @@ LiftingSurfaceParams read_lifting_surface(const ConfigNode& n, const std::vector
   p.strips = n.get("strips") ? n["strips"].integer(1, kMaxSurfaceStrips) : 8;
   p.cxa0 = n.get("cxa0") ? n["cxa0"].non_negative() : 0.0;
   p.k_profile = n.get("k") ? n["k"].non_negative() : 0.0;
+  if (n.get("strip_table_step")) p.strip_table_step = n["strip_table_step"].in_range(0.0, kMaxStripTableStep, Dim::angle);
   if (auto ps = n.get("post_stall")) {
     ps->expect_keys({"cd90", "start", "width"});
     p.cd90 = (*ps)["cd90"].in_range(0.1, 2.5);

@@ -43,6 +43,31 @@ namespace fdyn {
 
 inline constexpr int kMaxSurfaceStrips = 32;
 inline constexpr int kMaxControlsPerSurface = 3;
+//! [rad] default grid step of the tabulated strip solution: 0.1 deg. The solution is exactly
+//! linear in the geometric angle wherever the section data are (the attached range of the
+//! tables, the linear model), so the interpolation error is confined to cells that contain a
+//! table breakpoint or the post-stall blend; measured against the exact solve over -180..180 deg
+//! for the NACA 2412/0012 tables: |dc| <= 2.7e-3 at the stall kinks (tests/unit/test_aero_surface.cpp).
+inline constexpr double kDefaultStripTableStep = 0.1 * kPi / 180.0;
+
+//! A strip's solution of the finite-wing equations at one geometric angle (after shifts and
+//! deflections): section lift, profile drag, quarter-chord moment at the effective angle, and
+//! the induced angle alpha_i.
+struct StripSolution {
+  double cl = 0.0, cd_section = 0.0, cm = 0.0;  //!< [-] section coefficients at alpha - alpha_i
+  double alpha_i = 0.0;                           //!< [rad] induced angle
+};
+
+//! The strip solution vs geometric angle on a uniform grid over [-pi, pi] (the solution depends
+//! on nothing else: no Mach or Reynolds dependence in the strip model), interpolated linearly.
+//! Built once by LiftingSurfaceParams::finalize(); immutable afterwards.
+struct StripSolutionTable {
+  double step = 0.0;      //!< [rad] grid step; empty table when 0
+  double inv_step = 0.0;  //!< [1/rad]
+  std::vector<StripSolution> node;  //!< node k at alpha = -pi + k step
+  bool empty() const { return node.empty(); }
+  StripSolution operator()(double alpha) const;  //!< alpha in [-pi, pi]
+};
 
 struct ControlSurfaceParams {
   std::string name;       //!< e.g. "aileron", the vehicle maps it to an input
@@ -79,13 +104,18 @@ struct LiftingSurfaceParams {
   int strips = 8;
   Vec3 position_b = Vec3::Zero();  //!< [m] quarter chord at the centre (or root) of the surface
   std::vector<ControlSurfaceParams> controls;
+  //! [rad] grid step of the tabulated strip solution (see StripSolution); 0 = solve the
+  //! induced-angle equation at every strip and evaluation (exact, ~3-8 section lookups per strip).
+  double strip_table_step = kDefaultStripTableStep;
   // Derived at construction (see finalize()):
   Mat3 axes_b = Mat3::Identity();  //!< columns x_s, y_s, z_s in body axes
   double lift_slope_2d = 2 * kPi;   //!< [1/rad] c_ya0^alpha of the section
   double alpha0 = 0.0;              //!< [rad] zero-lift angle of the section
   std::array<Vec3, kMaxSurfaceStrips> strip_pos_b{};  //!< [m] strip quarter-chord points
   std::array<double, kMaxSurfaceStrips> strip_eta{};  //!< [-] signed spanwise coordinate
-  //! Fills the derived fields; throws InputError when inconsistent.
+  StripSolutionTable strip_table;  //!< empty when strip_table_step == 0
+  //! Fills the derived fields (frame, strip positions, strip table); throws InputError when
+  //! inconsistent. Call again after changing any parameter.
   void finalize();
 };
 
@@ -127,6 +157,10 @@ struct SurfaceResult {
   double lift = 0.0;              //!< [N] total force along the surface normal y_s
   double wash_fraction = 0.0;     //!< [-] area fraction immersed in rotor wash
 };
+
+//! The exact strip solution at geometric angle alpha [rad] (iterated to 1e-12 rad); what the
+//! table samples.
+StripSolution solve_strip(const LiftingSurfaceParams& p, double alpha);
 
 //! Evaluates the loads of a surface. Pure function, no allocation.
 SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f);

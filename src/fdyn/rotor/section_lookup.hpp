@@ -1,49 +1,18 @@
 #pragma once
 //! Inner-loop helpers of the blade-element rotor (rotor.cpp): an inlined airfoil lookup on a uniform
-//! alpha grid and a fast, accurate atan2. Both are immutable after construction (thread-safe) and never
+//! alpha grid (the fast atan2 it uses is in math/fast_trig.hpp). Both are immutable after construction (thread-safe) and never
 //! allocate.
 #include <array>
 #include <cmath>
 #include <cstdint>
 
 #include "fdyn/aero/airfoil.hpp"
+#include "fdyn/math/fast_trig.hpp"
 #include "fdyn/math/types.hpp"
 
 namespace fdyn::rotor_detail {
 
-//! atan2(y, x) to within a few 1e-16 rad of the correctly rounded value (unit test: <= 4.5e-16 against
-//! std::atan2 over all quadrants), about 3x cheaper than libm's. Method: fold into the first octant
-//! (0 <= z = min/max <= 1), then atan(z) = atan(c) + atan(z'), c = k/8 the nearest eighth,
-//! z' = (z - c)/(1 + z c), |z'| <= 1/16, and the alternating Taylor series of atan(z') to z'^11
-//! (truncation < |z'|^13/13 < 2e-17), evaluated by Estrin's scheme (short dependency chain).
-//! atan2(0, 0) = 0.
-inline double atan2_fast(double y, double x) {
-  // atan(k/8), k = 0..8 (exact decimal expansions of the doubles nearest to the true values).
-  static constexpr double kAtanEighths[9] = {0.0,
-                                             0.12435499454676144,
-                                             0.24497866312686414,
-                                             0.35877067027057225,
-                                             0.4636476090008061,
-                                             0.5585993153435624,
-                                             0.6435011087932844,
-                                             0.7188299996216245,
-                                             0.7853981633974483};
-  const double ax = std::abs(x), ay = std::abs(y);
-  const bool swap = ay > ax;
-  const double num = swap ? ax : ay, den = swap ? ay : ax;
-  if (den == 0.0) return 0.0;
-  const double z = num / den;  // [0, 1]
-  const int k = static_cast<int>(z * 8.0 + 0.5);
-  const double c = 0.125 * k;
-  const double zp = (z - c) / (1.0 + z * c);
-  const double w = zp * zp, w2 = w * w;
-  const double poly =
-      (1.0 - w * (1.0 / 3.0)) + w2 * ((1.0 / 5.0 - w * (1.0 / 7.0)) + w2 * (1.0 / 9.0 - w * (1.0 / 11.0)));
-  double a = kAtanEighths[k] + zp * poly;
-  if (swap) a = 0.5 * kPi - a;
-  if (x < 0.0) a = kPi - a;
-  return y < 0.0 ? -a : a;
-}
+using fdyn::atan2_fast;  // math/fast_trig.hpp
 
 //! Wraps an angle [rad] into [-pi, pi) by adding multiples of 2 pi (exact for the |alpha| < 3 pi that
 //! occur in the blade-element loop; loops otherwise).
