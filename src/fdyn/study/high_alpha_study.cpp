@@ -338,38 +338,83 @@ LinearComparison compare_linear(const HA& veh, const Environment& env, const Equ
   return c;
 }
 
-nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyContext& /*ctx*/) {
-  const auto wall0 = std::chrono::steady_clock::now();
+StudySpec read_study_spec(const ConfigNode& root) {
   root.expect_keys({"study", "description", "vehicle", "environment", "trim", "equilibrium_guess", "integrator",
                     "output_step", "duration", "perturbed_alpha0", "perturbed_speed0", "cobra", "linear",
                     "balance_curve"});
-  const auto veh = load_high_alpha_file(root["vehicle"].path());
+  StudySpec s;
+  s.vehicle = load_high_alpha_file(root["vehicle"].path());
   const ConfigNode tn = root["trim"];
   tn.expect_keys({"speed", "height", "alpha_guess", "phi_guess", "thrust_guess"});
-  const double V_B = tn["speed"].positive(Dim::velocity);
-  const double H_B = tn["height"].in_range(0.0, 19000.0, Dim::length);
-  Environment env = paper_environment(H_B);
+  s.V_B = tn["speed"].positive(Dim::velocity);
+  s.H_B = tn["height"].in_range(0.0, kMaxStudyHeight, Dim::length);
+  s.alpha_guess = tn["alpha_guess"].number(Dim::angle);
+  s.phi_guess = tn["phi_guess"].number(Dim::angle);
+  s.thrust_guess = tn["thrust_guess"].number(Dim::force);
+  s.env = paper_environment(s.H_B);
   if (auto e = root.get("environment")) {
-    env = read_environment(*e);
-    if (env.gravity.hold_initial_height) env.gravity.reference_height = H_B;
+    s.env = read_environment(*e);
+    if (s.env.gravity.hold_initial_height) s.env.gravity.reference_height = s.H_B;
   }
-  IntegratorSettings is;
-  is.method = IntegratorSettings::Method::dopri5;
-  is.rtol = 1e-9;
-  is.atol = 1e-9;
-  is.max_step = 0.05;
-  if (auto i = root.get("integrator")) is = read_integrator(*i);
-  const double dt = root.number_or("output_step", 0.05, Dim::time);
-  const double T = root.number_or("duration", 60.0, Dim::time);
-  if (!(dt > 0.0) || !(T > dt)) root["duration"].fail("a duration longer than output_step");
+  s.integrator.method = IntegratorSettings::Method::dopri5;
+  s.integrator.rtol = 1e-9;
+  s.integrator.atol = 1e-9;
+  s.integrator.max_step = 0.05;
+  if (auto i = root.get("integrator")) s.integrator = read_integrator(*i);
+  s.dt = root.number_or("output_step", 0.05, Dim::time);
+  s.T = root.number_or("duration", 60.0, Dim::time);
+  if (!(s.dt > 0.0) || !(s.T > s.dt)) root["duration"].fail("a duration longer than output_step");
+  const ConfigNode eg = root["equilibrium_guess"];
+  eg.expect_keys({"speed", "alpha", "theta"});
+  s.C_speed_guess = eg["speed"].positive(Dim::velocity);
+  s.C_alpha_guess = eg["alpha"].number(Dim::angle);
+  s.C_theta_guess = eg["theta"].number(Dim::angle);
+  s.perturbed_alpha0 = root["perturbed_alpha0"].number(Dim::angle);
+  s.perturbed_speed0 = root["perturbed_speed0"].positive(Dim::velocity);
+  {
+    const ConfigNode cb = root["cobra"];
+    cb.expect_keys({"duration", "t", "phi", "thrust"});
+    s.cobra_t = cb["t"].numbers(Dim::time);
+    s.cobra_phi = cb["phi"].numbers(Dim::angle, s.cobra_t.size());
+    if (cb.has("thrust")) s.cobra_thrust = cb["thrust"].numbers(Dim::force, s.cobra_t.size());
+    try {  // the times must make a valid schedule (the values used here are placeholders)
+      (void)table_schedule(s.cobra_t, s.cobra_phi, std::vector<double>(s.cobra_t.size(), 0.0));
+    } catch (const std::invalid_argument& e) {
+      cb["t"].fail(std::string("increasing times (") + e.what() + ")");
+    }
+    s.cobra_duration = cb["duration"].positive(Dim::time);
+  }
+  {
+    const ConfigNode ln = root["linear"];
+    ln.expect_keys({"duration", "delta_theta", "compare_delta_theta"});
+    s.linear_duration = ln["duration"].positive(Dim::time);
+    s.delta_theta = ln["delta_theta"].number(Dim::angle);
+    if (auto cmp = ln.get("compare_delta_theta")) s.compare_delta_theta = cmp->numbers(Dim::angle);
+  }
+  {
+    const ConfigNode bc = root["balance_curve"];
+    bc.expect_keys({"alpha_from", "alpha_to", "step"});
+    s.balance_from = bc["alpha_from"].number(Dim::angle);
+    s.balance_to = bc["alpha_to"].number(Dim::angle);
+    s.balance_step = bc["step"].positive(Dim::angle);
+  }
+  return s;
+}
+
+nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyContext& /*ctx*/) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const StudySpec spec = read_study_spec(root);  // every field checked before any computation
+  const auto& veh = spec.vehicle;
+  const Environment& env = spec.env;
+  const IntegratorSettings& is = spec.integrator;
+  const double dt = spec.dt, T = spec.T, V_B = spec.V_B, H_B = spec.H_B;
 
   nlohmann::json summary;
   summary["study"] = "high_alpha";
   summary["vehicle"] = veh->name();
 
   // ---- point B: balanced level flight --------------------------------------------------------
-  const Equilibrium B = trim_level_flight(*veh, env, V_B, H_B, tn["alpha_guess"].number(Dim::angle),
-                                          tn["phi_guess"].number(Dim::angle), tn["thrust_guess"].number(Dim::force));
+  const Equilibrium B = trim_level_flight(*veh, env, V_B, H_B, spec.alpha_guess, spec.phi_guess, spec.thrust_guess);
   if (!B.trim.converged) throw NumericalError("high_alpha: level-flight trim failed: " + B.trim.message);
   const LinearModel linB = linearize_paper(*veh, env, B.x, B.u, kCbrtEpsilon, true);
   summary["B"] = {{"state", state_json(B.x, B.u)}, {"trim", to_json(B.trim, B.problem)},
@@ -380,10 +425,8 @@ nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyCont
   out.write_text("linear_B.m", to_matlab(linB, "Point B (balanced level flight), 6th-order system of eq. (34)."));
 
   // ---- point C: the stable equilibrium at the same controls ------------------------------------
-  const ConfigNode eg = root["equilibrium_guess"];
-  eg.expect_keys({"speed", "alpha", "theta"});
-  const Equilibrium C = trim_equilibrium(*veh, env, B.u[HA::kPhi], B.u[HA::kThrust], H_B, eg["speed"].positive(Dim::velocity),
-                                         eg["alpha"].number(Dim::angle), eg["theta"].number(Dim::angle));
+  const Equilibrium C = trim_equilibrium(*veh, env, B.u[HA::kPhi], B.u[HA::kThrust], H_B, spec.C_speed_guess,
+                                         spec.C_alpha_guess, spec.C_theta_guess);
   if (!C.trim.converged) throw NumericalError("high_alpha: equilibrium C not found: " + C.trim.message);
   const LinearModel linC = linearize_paper(*veh, env, C.x, C.u, kCbrtEpsilon, true);
   summary["C"] = {{"state", state_json(C.x, C.u)}, {"trim", to_json(C.trim, C.problem)},
@@ -413,7 +456,7 @@ nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyCont
 
   // ---- Fig. 7, 10, 16: alpha(0) perturbed -------------------------------------------------------
   Vec x7 = B.x;
-  x7[HA::kAlpha] = root["perturbed_alpha0"].number(Dim::angle);
+  x7[HA::kAlpha] = spec.perturbed_alpha0;
   const Run r7 = simulate(*veh, env, x7, hold, T, dt, is);
   out.write_csv("fig07_alpha0.csv", r7.history);
   const History eig7 = eigenvalues_along(*veh, env, r7);
@@ -424,7 +467,7 @@ nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyCont
 
   // ---- Fig. 8, 11: V(0) perturbed ---------------------------------------------------------------
   Vec x8 = B.x;
-  x8[HA::kV] = root["perturbed_speed0"].positive(Dim::velocity);
+  x8[HA::kV] = spec.perturbed_speed0;
   const Run r8 = simulate(*veh, env, x8, hold, T, dt, is);
   out.write_csv("fig08_speed0.csv", r8.history);
   out.write_csv("fig11_eigenvalues_speed0.csv", eigenvalues_along(*veh, env, r8));
@@ -432,21 +475,13 @@ nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyCont
 
   // ---- Fig. 6: the Cobra by a programmed phi(t) ---------------------------------------------------
   {
-    const ConfigNode cb = root["cobra"];
-    cb.expect_keys({"duration", "t", "phi", "thrust"});
-    const std::vector<double> ct = cb["t"].numbers(Dim::time);
-    std::vector<double> cphi = cb["phi"].numbers(Dim::angle, ct.size());
-    std::vector<double> cthr = cb.has("thrust") ? cb["thrust"].numbers(Dim::force, ct.size())
-                                                : std::vector<double>(ct.size(), uB[HA::kThrust]);
+    const std::vector<double>& ct = spec.cobra_t;
+    std::vector<double> cphi = spec.cobra_phi;
+    std::vector<double> cthr = spec.cobra_thrust.empty() ? std::vector<double>(ct.size(), uB[HA::kThrust]) : spec.cobra_thrust;
     // phi given relative to the trim value phi_B (the paper's programmed deflection).
     for (double& p : cphi) p += uB[HA::kPhi];
-    InputSchedule sched;
-    try {
-      sched = table_schedule(ct, cphi, cthr);
-    } catch (const std::invalid_argument& e) {
-      cb["t"].fail(std::string("increasing times (") + e.what() + ")");
-    }
-    const Run r6 = simulate(*veh, env, B.x, sched, cb["duration"].positive(Dim::time), dt, is);
+    const InputSchedule sched = table_schedule(ct, cphi, cthr);  // times checked by read_study_spec
+    const Run r6 = simulate(*veh, env, B.x, sched, spec.cobra_duration, dt, is);
     out.write_csv("fig06_cobra.csv", r6.history);
     out.write_csv("fig06_eigenvalues_cobra.csv", eigenvalues_along(*veh, env, r6));
     double amax = -1e9, t_amax = 0, vmin = 1e9, xmin = 1e9, xmax = -1e9, t_back = -1;
@@ -471,14 +506,12 @@ nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyCont
 
   // ---- Fig. 12-14: reference motion C and the linear response (eq. 35) -------------------------
   {
-    const ConfigNode ln = root["linear"];
-    ln.expect_keys({"duration", "delta_theta", "compare_delta_theta"});
-    const double TL = ln["duration"].positive(Dim::time);
+    const double TL = spec.linear_duration;
     const Vec uC = C.u;
     const Run r12 = simulate(*veh, env, C.x, [uC](double) { return uC; }, TL, dt, is);
     out.write_csv("fig12_reference_C.csv", r12.history);
     out.write_csv("fig14_eigenvalues_C.csv", eigenvalues_along(*veh, env, r12));
-    const double dth = ln["delta_theta"].number(Dim::angle);
+    const double dth = spec.delta_theta;
     const LinearComparison lc = compare_linear(*veh, env, C, linC.A, r12, dth, TL, dt, is);
     out.write_csv("fig13_linear_C.csv", lc.history);
     nlohmann::json j;
@@ -486,12 +519,10 @@ nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyCont
     j["relative_error_constant_A [V, alpha, omega_z, theta, x, H]"] = lc.rel_error;
     j["relative_error_A_along [V, alpha, omega_z, theta, x, H]"] = lc.rel_error_along;
     nlohmann::json sweep = nlohmann::json::array();
-    if (auto cmp = ln.get("compare_delta_theta")) {
-      for (double d : cmp->numbers(Dim::angle)) {
-        const LinearComparison c2 = compare_linear(*veh, env, C, linC.A, r12, d, TL, dt, is);
-        sweep.push_back({{"delta_theta (deg)", rad2deg(d)}, {"worst_relative_error_constant_A", c2.worst},
-                         {"worst_relative_error_A_along", c2.worst_along}});
-      }
+    for (double d : spec.compare_delta_theta) {
+      const LinearComparison c2 = compare_linear(*veh, env, C, linC.A, r12, d, TL, dt, is);
+      sweep.push_back({{"delta_theta (deg)", rad2deg(d)}, {"worst_relative_error_constant_A", c2.worst},
+                       {"worst_relative_error_A_along", c2.worst_along}});
     }
     j["divergence_sweep"] = sweep;
     summary["fig13_linear_C"] = j;
@@ -499,11 +530,8 @@ nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyCont
 
   // ---- Fig. 15: the balance curve --------------------------------------------------------------
   {
-    const ConfigNode bc = root["balance_curve"];
-    bc.expect_keys({"alpha_from", "alpha_to", "step"});
     std::vector<BalancePoint> zeros;
-    const History h = balance_curve(*veh, uB[HA::kPhi], bc["alpha_from"].number(Dim::angle),
-                                    bc["alpha_to"].number(Dim::angle), bc["step"].positive(Dim::angle), zeros);
+    const History h = balance_curve(*veh, uB[HA::kPhi], spec.balance_from, spec.balance_to, spec.balance_step, zeros);
     out.write_csv("fig15_balance_curve.csv", h);
     nlohmann::json z = nlohmann::json::array();
     for (const auto& p : zeros)

@@ -5,6 +5,8 @@
 //! along a run, the linear perturbed motion (eq. 35), the balance curve mz(alpha) with its
 //! equilibria, and the reduced-order indicators along a run.
 #include <functional>
+#include <memory>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "fdyn/analysis/linearize.hpp"
@@ -83,6 +85,29 @@ struct LinearComparison {
 LinearComparison compare_linear(const HighAlphaLongitudinal& veh, const Environment& env, const Equilibrium& ref,
                                 const Mat& A, const Run& reference, double dtheta, double t_end, double dt_out,
                                 const IntegratorSettings& is);
+
+//! [m] highest trim height a study accepts (the paper-001 density law, eq. 18, is fitted to 19 km).
+inline constexpr double kMaxStudyHeight = 19000.0;
+
+//! A `high_alpha` study file, read and checked in full before anything is computed.
+struct StudySpec {
+  std::shared_ptr<const HighAlphaLongitudinal> vehicle;
+  Environment env;
+  IntegratorSettings integrator;
+  double dt = 0.05, T = 60.0;          //!< [s] output step, duration of the runs
+  double V_B = 0, H_B = 0;             //!< [m/s], [m] trim point B
+  double alpha_guess = 0, phi_guess = 0, thrust_guess = 0;  //!< [rad], [rad], [N]
+  double C_speed_guess = 0, C_alpha_guess = 0, C_theta_guess = 0;  //!< [m/s], [rad], [rad]
+  double perturbed_alpha0 = 0;         //!< [rad]
+  double perturbed_speed0 = 0;         //!< [m/s]
+  std::vector<double> cobra_t, cobra_phi, cobra_thrust;  //!< [s], [rad] relative to phi_B, [N] (empty: trim)
+  double cobra_duration = 0;           //!< [s]
+  double linear_duration = 0, delta_theta = 0;  //!< [s], [rad]
+  std::vector<double> compare_delta_theta;      //!< [rad]
+  double balance_from = 0, balance_to = 0, balance_step = 0;  //!< [rad]
+};
+//! Reads and checks a study file (InputError naming file, line and field on bad input).
+StudySpec read_study_spec(const ConfigNode& root);
 
 //! `fdyn run data/studies/high_alpha.yaml --out DIR`.
 nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyContext& ctx);
