@@ -8,7 +8,7 @@ description: "Paper 000 case 3: left turns, helicopter mode, 100 m, 130 km/h, ba
 vehicle: ../vehicles/tiltrotor_paper000.yaml
 duration: 175 s
 output_rate: 20
-integrator: {method: rk4, step: 0.002}    # individual blades, 39 steps per revolution
+integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
 initial:
   position_g: [0, 100, 0]
   airspeed: 130 km/h

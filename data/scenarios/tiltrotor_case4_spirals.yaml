@@ -7,7 +7,7 @@ description: "Paper 000 case 4: left climbing and right descending spirals, heli
 vehicle: ../vehicles/tiltrotor_paper000.yaml
 duration: 215 s
 output_rate: 10
-integrator: {method: rk4, step: 0.002}    # individual blades
+integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
 initial:
   position_g: [0, 200, 0]
   airspeed: 180 km/h

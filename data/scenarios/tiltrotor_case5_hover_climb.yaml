@@ -7,7 +7,7 @@ vehicle: ../vehicles/tiltrotor_paper000.yaml
 duration: 70 s
 output_rate: 20
 # Individual blades (the vehicle file's fidelity): 2 ms RK4 = 39 steps per rotor revolution.
-integrator: {method: rk4, step: 0.002}
+integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
 initial:
   position_g: [0, 30, 0]
   velocity_g: [0, 0, 0]

@@ -173,5 +173,28 @@ TEST(AutopilotCases, FdynRunFliesCase5WithExitCode0) {
   EXPECT_TRUE(std::filesystem::exists(d.path() / "out/history.csv"));
 }
 
+// Step convergence of the scenarios' integration policy (RK4 5 ms = 2 steps per 10 ms controller
+// period, 15.7 steps per revolution at 80 rad/s): case 5 (hover, then climb) flown again at half the
+// step. Reference: the half-step run (RK4's error falls 32x per halving, so it is the more exact
+// one). Tolerance: every metric within 1e-3 of its value (absolute, in the metric's unit: m, m/s,
+// deg, kW) plus 1e-4 relative — far inside the limits the metrics are judged by (0.5 m, 1 m/s).
+// Measured: hover position 2.1e-4 m, climb speed 6.5e-5 m/s, peak power 5e-3 kW (8e-6 relative).
+TEST(AutopilotCases, ScenarioStepPolicyIsConverged) {
+  Scenario s = load_scenario(kDir / "tiltrotor_case5_hover_climb.yaml");
+  ASSERT_NEAR(s.run.integrator.step, 0.005, 1e-12);
+  const CaseRun& c = run_case("tiltrotor_case5_hover_climb.yaml");
+  s.run.integrator.step *= 0.5;
+  const RunResult fine = simulate(*s.vehicle, s.environment, s.x0, s.u0, s.controllers, s.run);
+  ASSERT_TRUE(fine.stop_reason.empty()) << fine.stop_reason;
+  const nlohmann::json mf = compute_metrics(s.metrics, fine.history);
+  int compared = 0;
+  for (const auto& [name, m] : c.metrics.items()) {
+    const double a = m["value"].get<double>(), b = mf[name]["value"].get<double>();
+    EXPECT_NEAR(a, b, 1e-3 + 1e-4 * std::abs(b)) << name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+}
+
 }  // namespace
 }  // namespace fdyn

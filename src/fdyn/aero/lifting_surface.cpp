@@ -167,17 +167,6 @@ StripSolution solve_strip(const LiftingSurfaceParams& p, double alpha) {
   return StripSolution{sc.cl, sc.cd, sc.cm, ai};
 }
 
-StripSolution StripSolutionTable::operator()(double alpha) const {
-  const double x = (alpha + kPi) * inv_step;
-  const int last = static_cast<int>(node.size()) - 2;
-  const int k = std::clamp(static_cast<int>(x), 0, last);
-  const double w = std::clamp(x - k, 0.0, 1.0);
-  const StripSolution& a = node[static_cast<std::size_t>(k)];
-  const StripSolution& b = node[static_cast<std::size_t>(k) + 1];
-  return StripSolution{a.cl + w * (b.cl - a.cl), a.cd_section + w * (b.cd_section - a.cd_section),
-                       a.cm + w * (b.cm - a.cm), a.alpha_i + w * (b.alpha_i - a.alpha_i)};
-}
-
 SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f) {
   SurfaceResult res;
   const Vec3 x_s = p.axes_b.col(0), y_s = p.axes_b.col(1), z_s = p.axes_b.col(2);

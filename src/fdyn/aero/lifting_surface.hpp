@@ -31,6 +31,7 @@
 //! theory, see flap_effectiveness()). "Antisymmetric" surfaces (ailerons) deflect +delta on
 //! the right half (z_s > 0) and -delta on the left. Positive deflections give negative
 //! moments (m_z for elevator, m_x for ailerons, m_y for rudder), as GOST 20058 requires.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -68,6 +69,19 @@ struct StripSolutionTable {
   bool empty() const { return node.empty(); }
   StripSolution operator()(double alpha) const;  //!< alpha in [-pi, pi]
 };
+
+//! Inline: called for every strip of every surface at every evaluation.
+inline StripSolution StripSolutionTable::operator()(double alpha) const {
+  const double x = (alpha + kPi) * inv_step;
+  const int last = static_cast<int>(node.size()) - 2;
+  const int k = std::clamp(static_cast<int>(x), 0, last);
+  const double w = std::clamp(x - k, 0.0, 1.0);
+  const StripSolution& a = node[static_cast<std::size_t>(k)];
+  const StripSolution& b = node[static_cast<std::size_t>(k) + 1];
+  return StripSolution{a.cl + w * (b.cl - a.cl), a.cd_section + w * (b.cd_section - a.cd_section),
+                       a.cm + w * (b.cm - a.cm), a.alpha_i + w * (b.alpha_i - a.alpha_i)};
+}
+
 
 struct ControlSurfaceParams {
   std::string name;       //!< e.g. "aileron", the vehicle maps it to an input

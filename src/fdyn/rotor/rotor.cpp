@@ -296,12 +296,15 @@ RotorState RotorModel::initial_state(const RotorInput& in) const {
 }
 
 // ---------------------------------------------------------------------------------------------
+//! Plain aggregate without member initializers: the revolution average keeps up to kMaxAzimuth of
+//! them on the stack, and default-initialising those arrays cost a 34 kB memset per evaluation.
+//! Zero it explicitly where it is accumulated (`BladeResult r{}`).
 struct RotorModel::BladeResult {
-  double ft = 0.0, fn = 0.0, fb = 0.0;  //!< [N] aero force along e_t, n, b (summed over elements)
-  double m_flap = 0.0;                  //!< [N m] aero moment about the flap hinge (flap-up +)
-  double m_lag = 0.0;                   //!< [N m] sum rho * Ft (lag moment about the hinge, along s*n)
-  double m_rt = 0.0;                    //!< [N m] sum r * dT (eqs. 23-24 form; dT = Fn)
-  double q_shaft = 0.0;                 //!< [N m] sum (e + rho cos beta) * (-Ft) (eq. 22 form)
+  double ft, fn, fb;  //!< [N] aero force along e_t, n, b (summed over elements)
+  double m_flap;                  //!< [N m] aero moment about the flap hinge (flap-up +)
+  double m_lag;                   //!< [N m] sum rho * Ft (lag moment about the hinge, along s*n)
+  double m_rt;                    //!< [N m] sum r * dT (eqs. 23-24 form; dT = Fn)
+  double q_shaft;                 //!< [N m] sum (e + rho cos beta) * (-Ft) (eq. 22 form)
 };
 
 struct RotorModel::InflowField {
@@ -353,7 +356,7 @@ void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double b
       vi_bemt[k] = sgn * (lam - lc) * vtip;
     }
   }
-  BladeResult r;
+  BladeResult r{};
   // The element loop, specialised on the options (compile-time flags: no branches in the loop).
   // Two passes: (1) element velocities and angle of attack (independent per element, so the long
   // sqrt/atan2 dependency chains of several elements overlap), (2) section lookup and load sums.
@@ -524,7 +527,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       tr.sp = sa * blade_cos_[k] + ca * blade_sin_[k];
       tr.cb = std::cos(x.beta[k]);
       tr.sb = std::sin(x.beta[k]);
-      BladeResult br;
+      BladeResult br{};
       blade_loads(in, tr, x.beta[k], x.beta_dot[k], fld, br);
       evals += n_el_;
       double G = 0.0;

@@ -209,8 +209,8 @@ class RotorModel {
   };
   struct BladeResult;
   struct InflowField;
-  struct BladeTrig {
-    double cp = 1.0, sp = 0.0, cb = 1.0, sb = 0.0;  //!< cos/sin of the azimuth and of the flap angle
+  struct BladeTrig {  //!< no member initializers (stack arrays of kMaxAzimuth): set every field
+    double cp, sp, cb, sb;  //!< cos/sin of the azimuth and of the flap angle
   };
   static constexpr int kMaxAzimuth = 360;  //!< n_azimuth limit (stack arrays of the revolution average)
   void init(bool build_lookup = true);
