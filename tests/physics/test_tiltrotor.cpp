@@ -41,6 +41,22 @@ TEST(TiltrotorModel, LoadsThroughTheRegistryAndEvaluatesIndividualBlades) {
               0.02 * y(v->output_index("thrust_left")));
 }
 
+// The cheap standard_output (used when the controllers read only the standard columns) gives the
+// same first kStandardOutputCount columns as the full output, bit for bit, in a wind.
+TEST(TiltrotorModel, StandardOutputEqualsTheFullOutputsStandardColumns) {
+  const VehiclePtr v = load_vehicle(kFile);
+  Environment env;
+  env.wind_g = Vec3(3.0, -1.0, 4.0);
+  InitialCondition ic;
+  ic.airspeed = 30.0;
+  const Vec x = v->initial_state(ic, env);
+  Vec y_full, y_std;
+  v->output(1.0, x, v->default_input(), env, y_full);
+  v->standard_output(1.0, x, v->default_input(), env, y_std);
+  ASSERT_EQ(y_std.size(), y_full.size());
+  for (int i = 0; i < kStandardOutputCount; ++i) EXPECT_EQ(y_std(i), y_full(i)) << v->outputs()[i].name;
+}
+
 TEST(TiltrotorModel, MassPropertiesFollowTheNacelles) {
   const auto& v = averaged();
   Vec3 cg;

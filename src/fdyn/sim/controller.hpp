@@ -24,6 +24,9 @@ class Controller {
   //! Vehicle::outputs), updates z in place and writes the full input vector u (on entry u holds
   //! the previous inputs, so a controller may set only some of them).
   virtual void update(double t, const Vec& x, const Vec& y, Vec& z, Vec& u) const = 0;
+  //! True when update() reads only the standard output columns of y (the first
+  //! kStandardOutputCount): the runner then gets them by Vehicle::standard_output.
+  virtual bool reads_standard_outputs_only() const { return false; }
   //! Extra history columns (commands, mode, errors) computed from z.
   virtual const std::vector<Signal>& outputs() const = 0;
   virtual void output(double t, const Vec& z, Vec& y) const = 0;

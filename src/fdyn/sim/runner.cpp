@@ -130,11 +130,19 @@ RunResult simulate(const Vehicle& vehicle, const Environment& env, const Vec& x0
     integ.advance(f, t, t_next, x, check);
     t = t_next;
     const double tol = kTimeEps * std::max(1.0, std::abs(t));
-    bool sampled = false;
+    // Outputs for the controllers due now: the standard columns alone when none needs more.
+    bool due = false, full = false;
+    for (std::size_t c = 0; c < controllers.size(); ++c)
+      if (next_sample[c] <= t + tol) {
+        due = true;
+        full = full || !controllers[c]->reads_standard_outputs_only();
+      }
+    if (due) {
+      if (full) vehicle.output(t, x, u, env, y);
+      else vehicle.standard_output(t, x, u, env, y);
+    }
     for (std::size_t c = 0; c < controllers.size(); ++c) {
       if (next_sample[c] <= t + tol) {
-        if (!sampled) vehicle.output(t, x, u, env, y);
-        sampled = true;
         controllers[c]->update(t, x, y, z[c], u);
         // Next sample from the count of periods, so sample times do not drift.
         const double p = controllers[c]->period();

@@ -231,6 +231,13 @@ void TiltrotorVehicle::derivatives(double t, const Vec& x, const Vec& u, const E
   evaluate(t, x, u, env, e, xdot.data());
 }
 
+void TiltrotorVehicle::standard_output(double t, const Vec& x, const Vec& /*u*/, const Environment& env, Vec& y) const {
+  const RigidBodyState s = RigidBodyState::from(x.data());
+  const Vec3 v_air_b = s.v_b - s.C_bg() * env.wind_at(t, s.r_g);
+  y.resize(static_cast<Eigen::Index>(outputs_.size()));
+  standard_outputs(s.r_g, s.v_b, s.euler(), s.omega_b, v_air_b, y.data());
+}
+
 void TiltrotorVehicle::output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const {
   TiltrotorEval e;
   evaluate(t, x, u, env, e, nullptr);

@@ -59,6 +59,13 @@ class Vehicle {
   virtual void derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& xdot) const = 0;
   //! y = h(t, x, u, env), sized outputs().size().
   virtual void output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const = 0;
+  //! Like output(), but only the first kStandardOutputCount entries of y are required to be
+  //! current (the rest may be stale). For controllers that read only the standard columns
+  //! (Controller::reads_standard_outputs_only); vehicles whose full outputs need a costly
+  //! evaluation (the tiltrotor's rotors and airframe) override it with the cheap part alone.
+  virtual void standard_output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const {
+    output(t, x, u, env, y);
+  }
 
   //! Puts the state back on its manifold after a step (e.g. normalises a quaternion).
   virtual void normalize(Vec& /*x*/) const {}
