@@ -85,7 +85,7 @@ namespace {
 struct TrimArgs {
   std::string file, json, load_form;
   ConditionArgs cond;
-  bool quiet = false;
+  bool quiet = false, trace = false;
 };
 
 void print_trim(const TiltrotorVehicle& v, const TiltrotorTrimResult& r) {
@@ -123,7 +123,14 @@ void print_trim(const TiltrotorVehicle& v, const TiltrotorTrimResult& r) {
 
 int run_trim(const TrimArgs& a) {
   const auto v = load_tiltrotor_file(a.file, a.load_form);
-  const TiltrotorTrimSpec s = read_condition(a.cond);
+  TiltrotorTrimSpec s = read_condition(a.cond);
+  if (a.trace)
+    s.trace = [](const TrimIterate& it, const std::vector<std::string>& names) {
+      std::printf("iter %3d  |r| %.3e  lambda %.1e  step %.2e (fraction %.3f)  worst %s  evaluations %d\n", it.iteration,
+                  it.residual_norm, it.lambda, it.step_norm, it.step_fraction,
+                  it.worst_residual >= 0 ? names[static_cast<std::size_t>(it.worst_residual)].c_str() : "-",
+                  it.evaluations);
+    };
   Environment env;
   const TiltrotorTrimResult r = trim_tiltrotor(*v, env, s);
   if (!a.quiet) print_trim(*v, r);
@@ -146,6 +153,7 @@ void register_trim(CLI::App& app, Action& action) {
   cmd->add_option("--load-form", a->load_form, "individual_blades | revolution_average (default: the file's)");
   cmd->add_option("--json", a->json, "write the trim (state, controls, power, residual) to this JSON file");
   cmd->add_flag("--quiet,-q", a->quiet, "no table on stdout");
+  cmd->add_flag("--trace", a->trace, "print the scaled residual norm, damping and step of every solver iteration");
   cmd->footer(
       "Still air, ISA. Examples:\n"
       "  fdyn trim data/vehicles/tiltrotor_paper000.yaml                      # hover\n"

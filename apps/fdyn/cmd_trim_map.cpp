@@ -3,10 +3,12 @@
 //! whether it is within the control and power limits, and whether the wing is stalled; writes
 //! trim_map.csv, power_curve.csv (power required vs V in helicopter and airplane mode) and
 //! trim_map.json through OutputDir (atomic: temporaries renamed at the end).
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "cmd_trim_util.hpp"
@@ -17,9 +19,6 @@
 namespace fdyn::cli {
 
 namespace {
-//! Angle-of-attack scan of the wing section for its stall angle (max c_l) [rad].
-constexpr double kStallScanMax = 30.0 * kPi / 180.0, kStallScanStep = 0.1 * kPi / 180.0;
-
 struct MapArgs {
   std::string file, out = "out/trim_map";
   std::vector<double> speeds{0.0, 100.0, 10.0};   // m/s: from, to, step
@@ -45,15 +44,6 @@ std::vector<double> grid(const std::vector<double>& r, const char* what, double 
   return v;
 }
 
-double section_stall_angle(const Airfoil& a) {
-  double best = -1e9, at = 0.0;
-  for (double al = 0.0; al <= kStallScanMax; al += kStallScanStep) {
-    const double cl = a.coefficients(al).cl;
-    if (cl > best) best = cl, at = al;
-  }
-  return at;
-}
-
 struct Point {
   double V = 0, delta = 0;
   TiltrotorTrimResult r;
@@ -67,32 +57,39 @@ int run_map(const MapArgs& a) {
   const auto ds = grid(a.nacelles, "nacelles", rad2deg(v->params().delta_min), rad2deg(v->params().delta_max));
   if (!(a.height >= -500 && a.height <= 2e4)) throw InputError("--height: expected -500 .. 20000 m");
   Environment env;
-  const double stall = section_stall_angle(*v->params().wing.airfoil);
+  const double stall = wing_stall_angle(v->params());
   std::vector<Point> pts;
+  // Continuation: along V from the previous converged point of the same row; a cell that fails
+  // without a named limit is retried from the built-in guess and from the converged cell at the
+  // same V in the previous row (the neighbouring nacelle angle).
+  std::vector<Vec> prev_row(Vs.size());
   for (auto it = ds.rbegin(); it != ds.rend(); ++it) {  // from helicopter to airplane mode
     Vec guess;
-    for (double V : Vs) {
+    std::vector<Vec> row(Vs.size());
+    for (std::size_t iv = 0; iv < Vs.size(); ++iv) {
       TiltrotorTrimSpec s;
-      s.airspeed = V;
+      s.airspeed = Vs[iv];
       s.delta = deg2rad(*it);
       s.height = a.height;
-      s.initial_z = guess;  // continuation along V
       Point p;
-      p.V = V;
+      p.V = Vs[iv];
       p.delta = *it;
-      p.r = trim_tiltrotor(*v, env, s);
-      if (!p.r.converged && guess.size()) {  // retry from the built-in guess
-        s.initial_z = Vec();
-        TiltrotorTrimResult r2 = trim_tiltrotor(*v, env, s);
-        if (r2.converged) p.r = std::move(r2);
+      const Vec none;
+      const std::array<const Vec*, 3> starts = {&guess, &none, &prev_row[iv]};
+      for (std::size_t k = 0; k < starts.size(); ++k) {
+        if (k > 0 && (p.r.status != "solver_failure" || (k == 1 && guess.size() == 0) || (k == 2 && prev_row[iv].size() == 0)))
+          continue;
+        s.initial_z = *starts[k];
+        TiltrotorTrimResult r = trim_tiltrotor(*v, env, s);
+        if (k == 0 || r.status != "solver_failure") p.r = std::move(r);
       }
       guess = p.r.converged ? p.r.z : Vec();
-      p.stalled = p.r.converged && p.r.eval.wing_alpha_eff_max > stall;
-      bool ctrl = false;
-      for (const auto& l : p.r.limits_exceeded) ctrl = ctrl || l.find("power") == std::string::npos;
-      p.status = !p.r.converged ? "no_trim" : p.r.power_exceeded ? (ctrl ? "power+controls" : "power") : ctrl ? "controls" : "ok";
+      row[iv] = guess;
+      p.stalled = p.r.eval.wing_alpha_eff_max > stall;
+      p.status = p.r.status;
       pts.push_back(std::move(p));
     }
+    prev_row = std::move(row);
   }
   OutputDir out(a.out);
   auto num = [](double x) {
@@ -144,9 +141,10 @@ int run_map(const MapArgs& a) {
   j["nacelles_deg"] = ds;
   j["wing_section_stall_deg"] = rad2deg(stall);
   j["status_meaning"] = {{"ok", "trimmed within control and power limits"},
-                         {"power", "trim needs more than the installed power"},
-                         {"controls", "trim needs a control beyond its range"},
-                         {"no_trim", "no equilibrium found"}};
+                         {"power", "an equilibrium exists but needs more than the installed power"},
+                         {"controls", "no equilibrium within the control ranges (limit_confirmed: one exists beyond them)"},
+                         {"stall", "no equilibrium: the wing is beyond its section's c_l,max angle at the closest point"},
+                         {"solver_failure", "no equilibrium found and no limit identified (not a proven limit)"}};
   j["points"] = nlohmann::json::array();
   int ok = 0;
   for (const auto& p : pts) {
@@ -165,7 +163,8 @@ int run_map(const MapArgs& a) {
   const auto files = out.commit();
   if (!a.quiet) {
     std::printf("# conversion corridor of %s (%zu x %zu points; o = trim within limits, s = ... with the wing stalled,\n"
-                "#   P = power limit, C = control limit, x = no trim); rows: nacelle angle [deg], columns: V [m/s]\n",
+                "#   P = power limit, C = control limit (c: not confirmed beyond it), W = wing stall, x = solver failure);\n"
+                "#   rows: nacelle angle [deg], columns: V [m/s]\n",
                 v->name().c_str(), ds.size(), Vs.size());
     std::printf("%7s", "d\\V");
     for (double V : Vs) std::printf(" %5.0f", V);
@@ -175,12 +174,20 @@ int run_map(const MapArgs& a) {
       std::printf("%7.1f", *it);
       for (std::size_t i = 0; i < Vs.size(); ++i, ++k) {
         const auto& p = pts[k];
-        const char c = p.status == "ok" ? (p.stalled ? 's' : 'o') : p.status == "no_trim" ? 'x' : p.status[0] == 'p' ? 'P' : 'C';
+        const char c = p.status == "ok"        ? (p.stalled ? 's' : 'o')
+                       : p.status == "power"    ? 'P'
+                       : p.status == "controls" ? (p.r.limit_confirmed ? 'C' : 'c')
+                       : p.status == "stall"    ? 'W'
+                                                : 'x';
         std::printf(" %5c", c);
       }
       std::printf("\n");
     }
-    std::cerr << "fdyn trim-map: " << ok << " of " << pts.size() << " points trimmed within limits; wrote";
+    std::map<std::string, int> count;
+    for (const auto& p : pts) ++count[p.status];
+    std::cerr << "fdyn trim-map: " << ok << " of " << pts.size() << " points trimmed within limits (";
+    for (const auto& [k, n] : count) std::cerr << k << " " << n << (k == count.rbegin()->first ? "" : ", ");
+    std::cerr << "); wrote";
     for (const auto& f : files) std::cerr << " " << f.string();
     std::cerr << "\n";
   }

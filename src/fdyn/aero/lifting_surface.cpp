@@ -73,10 +73,24 @@ SectionCoefficients section(const LiftingSurfaceParams& p, StripAngle& sa, doubl
 }
 }  // namespace
 
+namespace {
+//! Below this cosine of the skew angle (wake within 0.06 deg of the disk plane) the skewed
+//! cylinder has no finite footprint; the weight there is the limit 0 (points far off the axis).
+constexpr double kMinWakeSkewCosine = 1e-3;
+}  // namespace
+
 double RotorWash::weight(const Vec3& p_b) const {
   if (radius <= 0.0) return 0.0;
   const Vec3 d = p_b - hub_b;
-  const double s = d.dot(direction_b);  // distance downstream of the hub
+  double s;  // distance downstream of the start plane, along the wake direction
+  if (disk_normal_b.isZero()) {
+    s = d.dot(direction_b);
+  } else {
+    // Skewed cylinder: follow the point back along direction_b to the disk plane.
+    const double c = direction_b.dot(disk_normal_b);  // cosine of the wake skew angle
+    if (c <= kMinWakeSkewCosine) return 0.0;        // wake in the disk plane: no tube (limit of r -> inf)
+    s = d.dot(disk_normal_b) / c;
+  }
   if (s <= 0.0) return 0.0;
   const double r = (d - s * direction_b).norm();
   const double band = std::max(blend, 1e-6) * radius;

@@ -35,12 +35,20 @@ struct AirframeKinematics {
 //! starting at the hub and travelling along `direction_b` (unit vector, the direction the
 //! wake moves relative to the aircraft: the vector sum of the free stream and the induced
 //! flow). Inside the tube the air moves with the added velocity `velocity_b`.
+//! With `disk_normal_b` set (unit normal of the rotor disk, pointing downstream) the tube is the
+//! skewed (elliptic) cylinder of momentum theory in forward flight: a point is in the wake when,
+//! followed back along `direction_b`, it crosses the disk plane within `radius` of the hub
+//! (Glauert's skewed actuator-disk wake; Leishman, Principles of Helicopter Aerodynamics, 2nd ed.,
+//! sec. 2.14 / 10.4). Without it (zero vector) the tube starts in the plane through the hub
+//! normal to `direction_b`; that start plane swings with the wake skew and makes a point next
+//! to the hub jump in or out of the wake (a discontinuity in the loads), so vehicles should set it.
 struct RotorWash {
   Vec3 hub_b = Vec3::Zero();        //!< [m] hub centre, structural frame
   Vec3 direction_b = -Vec3::UnitY();  //!< [-] unit vector of wake travel, body axes
   double radius = 0.0;              //!< [m] slipstream radius at the airframe (contracted)
   Vec3 velocity_b = Vec3::Zero();   //!< [m/s] air velocity added inside the tube (induced flow)
   double blend = 0.1;               //!< [-] edge blending width as a fraction of the radius
+  Vec3 disk_normal_b = Vec3::Zero();  //!< [-] unit disk normal pointing downstream (zero: see above)
   //! Weight 0..1 of the wash at point p_b (1 well inside the tube, 0 outside or upstream).
   double weight(const Vec3& p_b) const;
 };

@@ -55,8 +55,24 @@ TrimResult solve_trim(const TrimProblem& p, const TrimSettings& s) {
   }
   double f = r.squaredNorm();
   double lambda = s.lambda0;
+  auto report = [&](int iteration, double lam, double step, double frac) {
+    if (!s.trace) return;
+    TrimIterate it;
+    it.iteration = iteration;
+    it.residual_norm = std::sqrt(f);
+    it.lambda = lam;
+    it.step_norm = step;
+    it.step_fraction = frac;
+    r.cwiseAbs().maxCoeff(&it.worst_residual);
+    it.evaluations = res.evaluations;
+    s.trace(it);
+  };
+  report(0, 0.0, 0.0, 1.0);
   Mat J(m, n);
   Vec rp(m), rm(m);
+  Vec g_last = Vec::Zero(n);  // gradient of |r|^2/2 (scaled) at the last linearization
+  auto at_lower = [&](int i) { return res.z[i] <= lo[i] + kBoundTol * sc[i]; };
+  auto at_upper = [&](int i) { return res.z[i] >= hi[i] - kBoundTol * sc[i]; };
   for (res.iterations = 0; res.iterations < s.max_iterations; ++res.iterations) {
     if (std::sqrt(f) <= s.tolerance) break;
     // Central-difference Jacobian, one-sided at a bound.
@@ -74,11 +90,25 @@ TrimResult solve_trim(const TrimProblem& p, const TrimSettings& s) {
     }
     {
       const Mat JtJ = J.transpose() * J;
-      const Vec g = J.transpose() * r;
+      Vec g = J.transpose() * r;
+      g_last = g;
+      // Active set: a variable at a bound whose descent direction (-g) points out of the box is
+      // held there for this step (its row/column decoupled), so the rest of the step is the
+      // Gauss-Newton/LM step of the reduced problem instead of a projection of the full one.
+      std::vector<bool> held(static_cast<std::size_t>(n), false);
+      for (int i = 0; i < n; ++i)
+        held[static_cast<std::size_t>(i)] = !(lo[i] < hi[i]) || (at_lower(i) && g[i] > 0) || (at_upper(i) && g[i] < 0);
       bool accepted = false;
       while (!accepted && lambda < kLambdaMax) {
         Mat Ad = JtJ;
         for (int i = 0; i < n; ++i) Ad(i, i) += lambda * std::max(JtJ(i, i), 1e-30);
+        for (int i = 0; i < n; ++i) {
+          if (!held[static_cast<std::size_t>(i)]) continue;
+          Ad.row(i).setZero();
+          Ad.col(i).setZero();
+          Ad(i, i) = 1.0;
+          g[i] = 0.0;
+        }
         const Vec dz = -Ad.ldlt().solve(g);  // in scaled units
         if (!dz.allFinite()) {
           lambda *= kLambdaUp;
@@ -97,6 +127,7 @@ TrimResult solve_trim(const TrimProblem& p, const TrimSettings& s) {
             r = rt;
             f = rt.squaredNorm();
             accepted = true;
+            report(res.iterations + 1, lambda, frac * dz.norm(), frac);
             break;
           }
         }
@@ -119,12 +150,20 @@ done:
   }
   for (int i = 0; i < n; ++i) {
     const auto& u = p.unknowns[static_cast<std::size_t>(i)];
+    if (!(lo[i] < hi[i])) continue;  // a fixed unknown (lower == upper) is not a bound
     std::ostringstream os;
-    if (res.z[i] <= lo[i] + kBoundTol * sc[i]) os << u.name << " at its lower bound " << lo[i];
-    else if (res.z[i] >= hi[i] - kBoundTol * sc[i]) os << u.name << " at its upper bound " << hi[i];
-    if (!os.str().empty()) res.active_bounds.push_back(os.str());
+    const bool lower = at_lower(i), upper = !lower && at_upper(i);
+    if (lower) os << u.name << " at its lower bound " << lo[i];
+    else if (upper) os << u.name << " at its upper bound " << hi[i];
+    if (os.str().empty()) continue;
+    res.active_bounds.push_back(os.str());
+    // Binding: |r| would decrease by going beyond the bound (first-order optimality of the
+    // box-constrained least-squares problem with a multiplier of the right sign).
+    if ((lower && g_last[i] > 0) || (upper && g_last[i] < 0)) {
+      res.binding.push_back(i);
+      if (!res.converged) res.message += "; binding: " + os.str();
+    }
   }
-  if (!res.converged && !res.active_bounds.empty()) res.message += "; binding: " + res.active_bounds.front();
   return res;
 }
 

@@ -18,6 +18,7 @@ struct TrimUnknown {
   double lower = -1e300;
   double upper = 1e300;
   double scale = 1.0;  //!< typical magnitude (the solver works in z / scale)
+  // lower == upper fixes the unknown at that value (it is then never reported as a bound).
 };
 
 struct TrimProblem {
@@ -27,12 +28,25 @@ struct TrimProblem {
   std::function<void(const Vec& z, Vec& r)> residual;
 };
 
+//! One solver iteration, for tracing (`fdyn trim --trace`).
+struct TrimIterate {
+  int iteration = 0;           //!< 0 = initial point
+  double residual_norm = 0.0;  //!< scaled
+  double lambda = 0.0;         //!< LM damping used for the accepted step
+  double step_norm = 0.0;      //!< scaled step taken (0 at iteration 0)
+  double step_fraction = 1.0;  //!< line-search fraction of the LM step
+  int worst_residual = -1;     //!< index of the largest scaled residual
+  int evaluations = 0;
+};
+
 struct TrimSettings {
   int max_iterations = 100;
   double tolerance = 1e-12;       //!< stop when the scaled residual norm <= tolerance
   double step_tolerance = 1e-15;  //!< stop (stalled) when the scaled step is below this
   double fd_relative_step = kCbrtEpsilonTrim;  //!< central-difference Jacobian step (x scale)
   double lambda0 = 1e-6;          //!< initial damping
+  //! Called after every accepted iteration (and once for the initial point); may be empty.
+  std::function<void(const TrimIterate&)> trace;
   static constexpr double kCbrtEpsilonTrim = 6.0554544523933395e-06;
 };
 
@@ -43,7 +57,10 @@ struct TrimResult {
   double residual_norm = 0.0;  //!< Euclidean norm of the scaled residual
   int iterations = 0;
   int evaluations = 0;
-  std::vector<std::string> active_bounds;  //!< "name at lower bound 0.1" for each binding bound
+  std::vector<std::string> active_bounds;  //!< "name at lower bound 0.1" for each variable at a bound
+  //! Indices of the unknowns at a bound that |r| pushes against (the gradient of |r|^2 points
+  //! out of the box there): in a non-converged result, the bounds that prevent a solution.
+  std::vector<int> binding;
   std::string message;                     //!< why it stopped
 };
 

@@ -148,6 +148,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     const Vec3 v_hub_b = v_air_b + w.cross(pose.hub_b);
     wash[i].hub_b = pose.hub_b + cg;
     wash[i].velocity_b = -p_.wash_velocity_factor * v_i * axis_b;
+    wash[i].disk_normal_b = -axis_b;  // skewed wake from the disk plane (continuous in V and delta)
     const Vec3 travel = -v_hub_b + wash[i].velocity_b;
     const double tn = travel.norm();
     wash[i].direction_b = tn > 1e-6 ? Vec3(travel / tn) : Vec3(-axis_b);

@@ -15,8 +15,24 @@ constexpr double kAngleScale = 0.1;       //!< [rad] attitude, track and control
 constexpr double kRotorStateScale = 0.01;  //!< [rad, rad/s, -] harmonic flapping / inflow states
 //! Azimuth step of the individual-blade periodic settle (5 deg: see README.md, step study).
 constexpr double kSettleAzimuthStep = 5.0 * kPi / 180.0;
+//! Angle-of-attack scan of the wing section for its stall angle (max c_l) [rad]: 0..30 deg
+//! covers the c_l,max of any conventional section (NACA 2412: ~16 deg), 0.1 deg resolution.
+constexpr double kStallScanMax = 30.0 * kPi / 180.0, kStallScanStep = 0.1 * kPi / 180.0;
+//! Largest airspeed step of the fallback continuation in speed [m/s] (the trim map's default
+//! grid step; converges from the neighbour in <= 10 iterations over the paper-000 map).
+constexpr double kContinuationStep = 10.0;
+//! Control ranges are widened this many times (about their centres) to confirm that a binding
+//! control limit is what prevents the trim (see confirm_control_limit).
+constexpr double kRelaxedRangeFactor = 3.0;
 //! Below this airspeed a coordinated turn is not defined [m/s].
 constexpr double kMinTurnSpeed = 5.0;
+
+std::string fmt_sci(double v) {
+  std::ostringstream os;
+  os.precision(2);
+  os << std::scientific << v;
+  return os.str();
+}
 
 std::string fmt(double v, int prec = 3) {
   std::ostringstream os;
@@ -49,6 +65,15 @@ TiltrotorParams with_load_form(const TiltrotorParams& p, LoadForm form) {
     r = std::make_shared<const RotorModel>(r->with_options(o));
   }
   return q;
+}
+
+double wing_stall_angle(const TiltrotorParams& p) {
+  double best = -1e300, at = 0.0;
+  for (double al = 0.0; al <= kStallScanMax; al += kStallScanStep) {
+    const double cl = p.wing.airfoil->coefficients(al).cl;
+    if (cl > best) best = cl, at = al;
+  }
+  return at;
 }
 
 LoadForm load_form_of(const TiltrotorVehicle& v) { return v.params().rotor[0]->params().options.load_form; }
@@ -116,7 +141,11 @@ TiltrotorTrimResult trim_average(const TiltrotorVehicle& v, const Environment& e
   prob.unknowns[0] = {"theta", 0.0, -deg2rad(80), deg2rad(80), kAngleScale};
   prob.unknowns[1] = {"gamma", 0.0, -deg2rad(85), deg2rad(85), kAngleScale};
   if (turn) prob.unknowns[2] = {"track_minus_heading", 0.0, -deg2rad(60), deg2rad(60), kAngleScale};
-  for (int i = 0; i < 4; ++i) prob.unknowns[static_cast<std::size_t>(ic0 + i)] = {v.inputs()[ctrl[i]].name, 0.0, -1e300, 1e300, kAngleScale};
+  // Controls bounded by their ranges: the model clamps each command to its range, so beyond it
+  // a control has no effect; the solver holds a control at its limit and reports it as binding.
+  for (int i = 0; i < 4; ++i)
+    prob.unknowns[static_cast<std::size_t>(ic0 + i)] = {v.inputs()[ctrl[i]].name, 0.0, p.input_range[ctrl[i]][0],
+                                                        p.input_range[ctrl[i]][1], kAngleScale};
   for (int i = 0; i < 2 * nr; ++i)
     prob.unknowns[static_cast<std::size_t>(ir0 + i)] = {v.states()[tr::kRotorStart + i].name, 0.0, -1e300, 1e300, kRotorStateScale};
   prob.unknowns[static_cast<std::size_t>(iq)] = {"engine_torque", 0.0, -1e300, 1e300, q_scale};
@@ -156,55 +185,200 @@ TiltrotorTrimResult trim_average(const TiltrotorVehicle& v, const Environment& e
   TrimSettings ts;
   ts.max_iterations = s.max_iterations;
   ts.tolerance = s.tolerance;
-  const TrimResult sol = solve_trim(prob, ts);
+  if (s.trace) ts.trace = [&](const TrimIterate& it) { s.trace(it, prob.residual_names); };
+  // Symmetric flight (straight, no sideslip, calm air: the aircraft is its own mirror image) is
+  // first solved with the lateral unknowns (bank, the two lateral controls) fixed at zero, so the
+  // solver cannot wander into an asymmetric local minimum of |r| with lateral controls pinned at
+  // their limits; the full problem then polishes the result (normally in 0 iterations).
+  const bool symmetric = !turn && s.sideslip == 0.0 && env.wind_g.isZero() && !env.wind_field;
+  TrimResult sol;
+  if (symmetric) {
+    TrimProblem sym = prob;
+    for (int i : {1, ic0 + 2, ic0 + 3}) {
+      auto& u = sym.unknowns[static_cast<std::size_t>(i)];
+      u.initial = u.lower = u.upper = 0.0;
+    }
+    sol = solve_trim(sym, ts);
+    if (sol.converged) {
+      for (int i = 0; i < nz; ++i) prob.unknowns[static_cast<std::size_t>(i)].initial = sol.z(i);
+      const TrimResult full = solve_trim(prob, ts);
+      if (full.converged) {
+        const int it = sol.iterations, ev = sol.evaluations;
+        sol = full;
+        sol.iterations += it;
+        sol.evaluations += ev;
+      }
+    }
+  } else {
+    sol = solve_trim(prob, ts);
+  }
 
   TiltrotorTrimResult r;
   r.z = sol.z;
   for (const auto& u : prob.unknowns) r.unknown_names.push_back(u.name);
   r.residual = sol.residual_norm;
+  r.residuals = sol.residual;
+  r.residual_names = prob.residual_names;
   r.iterations = sol.iterations;
   r.evaluations = sol.evaluations;
   r.converged = sol.converged;
   r.turn_rate = turn_rate;
   build(sol.z, r.x, r.u);
   v.evaluate(0.0, r.x, r.u, env, r.eval, nullptr);
-  // Limits: controls outside their range, power beyond the installed power.
-  for (int i = 0; i < 4; ++i) {
-    const int c = ctrl[i];
-    const auto& rg = p.input_range[c];
-    if (r.u(c) < rg[0])
-      r.limits_exceeded.push_back(v.inputs()[c].name + " " + fmt(rad2deg(r.u(c)), 2) + " deg < min " + fmt(rad2deg(rg[0]), 1) + " deg");
-    if (r.u(c) > rg[1])
-      r.limits_exceeded.push_back(v.inputs()[c].name + " " + fmt(rad2deg(r.u(c)), 2) + " deg > max " + fmt(rad2deg(rg[1]), 1) + " deg");
+  // Limits. Controls: the solver keeps them within their ranges; a control at its limit that
+  // |r| pushes against (binding, see TrimResult::binding) in a non-converged solve is the reason
+  // there is no trim. Power: the solve is unconstrained in power (the engine torque is free), so
+  // a converged trim needing more than the installed power is an equilibrium beyond the limit.
+  // Wing stall: a non-converged solve whose closest point has the wing beyond its section's
+  // c_l,max angle (the wing cannot give more lift).
+  const double stall = wing_stall_angle(p);
+  r.wing_stalled = r.eval.wing_alpha_eff_max > stall;
+  if (!r.converged) {
+    for (int b : sol.binding) {
+      if (b < ic0 || b >= ic0 + 4) continue;
+      const int c = ctrl[b - ic0];
+      const auto& rg = p.input_range[c];
+      const bool upper = r.u(c) >= 0.5 * (rg[0] + rg[1]);
+      r.control_limited = true;
+      r.limits_exceeded.push_back(v.inputs()[c].name + " at its " + (upper ? "max " : "min ") +
+                                  fmt(rad2deg(upper ? rg[1] : rg[0]), 1) + " deg and " + (upper ? "more" : "less") +
+                                  " needed");
+    }
+    if (r.wing_stalled)
+      r.limits_exceeded.insert(r.limits_exceeded.begin(), "wing stall: the wing beyond its section's c_l,max angle (" +
+                                                             fmt(rad2deg(r.eval.wing_alpha_eff_max), 1) + " deg > " +
+                                                             fmt(rad2deg(stall), 1) + " deg) cannot carry the load");
   }
   r.power_required = r.eval.rotor[0].power + r.eval.rotor[1].power;
   r.power_available = r.eval.power_available;
-  if (r.power_required > r.power_available) {
+  if (r.converged && r.power_required > r.power_available) {
     r.power_exceeded = true;
     r.limits_exceeded.push_back("power required " + fmt(r.power_required / 1e3, 1) + " kW > installed " +
                                 fmt(r.power_available / 1e3, 1) + " kW");
   }
+  if (!r.converged && !r.wing_stalled && !r.control_limited) {
+    // Pitch-control authority: with everything else at the closest point, sweep the pitch
+    // control (long cyclic / elevator) over its range; if no value zeroes the pitch
+    // acceleration there (e.g. the elevator in hover: no dynamic pressure), name it.
+    const int ip = ic0 + 1, kPitchResidual = 5;  // unknown index; residual d omega_z/dt
+    const auto& rg = p.input_range[ctrl[1]];
+    Vec zl = sol.z, zh = sol.z, fl(nf), fh(nf);
+    zl(ip) = rg[0];
+    zh(ip) = rg[1];
+    prob.residual(zl, fl);
+    prob.residual(zh, fh);
+    if (fl(kPitchResidual) * fh(kPitchResidual) > 0.0) {
+      r.control_limited = true;
+      r.limits_exceeded.push_back(v.inputs()[ctrl[1]].name + " over its whole range " + fmt(rad2deg(rg[0]), 1) + ".." +
+                                  fmt(rad2deg(rg[1]), 1) + " deg cannot balance the pitch moment (pitch acceleration " +
+                                  fmt(std::min(std::abs(fl(kPitchResidual)), std::abs(fh(kPitchResidual))), 3) +
+                                  " rad/s^2 at best)");
+    }
+  }
   r.within_limits = r.converged && r.limits_exceeded.empty();
+  std::string lim;
+  for (const auto& l : r.limits_exceeded) lim += (lim.empty() ? "" : "; ") + l;
+  const std::string how = "(scaled residual " + fmt_sci(r.residual) + " after " + std::to_string(r.iterations) + " iterations)";
   if (r.within_limits) {
+    r.status = "ok";
     r.message = "trimmed";
+  } else if (r.converged) {
+    r.status = "power";
+    r.message = "no trim within limits: the equilibrium needs " + lim;
+  } else if (r.wing_stalled || r.control_limited) {
+    r.status = r.wing_stalled ? "stall" : "controls";
+    r.message = "no trim within limits: " + lim + " " + how;
   } else {
-    std::string lim;
-    for (const auto& l : r.limits_exceeded) lim += (lim.empty() ? "" : "; ") + l;
-    if (r.converged)
-      r.message = "no trim within limits: the equilibrium needs " + lim;
-    else
-      r.message = "no trim found: " + sol.message + " (scaled residual " + std::to_string(r.residual) + " after " +
-                  std::to_string(r.iterations) + " iterations)" + (lim.empty() ? "" : "; at the closest point: " + lim);
+    r.status = "solver_failure";
+    r.message = "no trim found (solver failure, not a proven limit): " + sol.message + " " + how;
   }
   return r;
+}
+
+//! trim_average, and when that fails without a named limit from the built-in guess: continuation
+//! in airspeed, trimming at V k / N (k = 1..N, steps of at most kContinuationStep) each from the
+//! previous converged point (or the built-in guess while none has converged yet).
+TiltrotorTrimResult trim_average_robust(const TiltrotorVehicle& v, const Environment& env, const TiltrotorTrimSpec& s);
+
+//! A control limit found by the solver (a binding bound) is confirmed by solving again with
+//! every control range widened kRelaxedRangeFactor times about its centre: if that converges,
+//! the equilibrium exists only beyond the limit, and the value it needs is reported.
+void confirm_control_limit(const TiltrotorVehicle& v, const Environment& env, const TiltrotorTrimSpec& s,
+                           TiltrotorTrimResult& r) {
+  if (r.status != "controls") return;
+  TiltrotorParams wide = v.params();
+  for (int i = 0; i < tr::kNacelleCmd; ++i) {
+    auto& rg = wide.input_range[i];
+    const double c = 0.5 * (rg[0] + rg[1]), h = 0.5 * (rg[1] - rg[0]) * kRelaxedRangeFactor;
+    rg = {c - h, c + h};
+  }
+  const TiltrotorVehicle relaxed(wide);
+  TiltrotorTrimSpec c = s;
+  c.trace = nullptr;
+  c.initial_z = r.z;
+  const TiltrotorTrimResult q = trim_average(relaxed, env, c);
+  r.iterations += q.iterations;
+  r.evaluations += q.evaluations;
+  if (!q.converged) {
+    r.limit_confirmed = false;
+    r.message += "; not confirmed: no equilibrium found with " + fmt(kRelaxedRangeFactor, 0) + "x wider control ranges either";
+    return;
+  }
+  std::string need;
+  for (int i = 0; i < tr::kNacelleCmd; ++i) {
+    const auto& rg = v.params().input_range[i];
+    const double u = q.u(i);
+    if (u < rg[0] || u > rg[1])
+      need += (need.empty() ? "" : ", ") + v.inputs()[i].name + " " + fmt(rad2deg(u), 2) + " deg " +
+              (u > rg[1] ? "> max " + fmt(rad2deg(rg[1]), 1) : "< min " + fmt(rad2deg(rg[0]), 1)) + " deg";
+  }
+  r.limit_confirmed = !need.empty();
+  if (!need.empty()) {
+    r.limits_exceeded.push_back("the equilibrium needs " + need);
+    r.message += "; confirmed: the equilibrium needs " + need;
+  }
+}
+
+TiltrotorTrimResult trim_average_robust(const TiltrotorVehicle& v, const Environment& env, const TiltrotorTrimSpec& s) {
+  TiltrotorTrimResult r = trim_average(v, env, s);
+  confirm_control_limit(v, env, s, r);
+  if (r.status != "solver_failure" || s.initial_z.size() > 0 || s.airspeed <= kContinuationStep) return r;
+  const int n = static_cast<int>(std::ceil(s.airspeed / kContinuationStep));
+  TiltrotorTrimSpec c = s;
+  c.trace = nullptr;
+  Vec guess;
+  int iterations = r.iterations, evaluations = r.evaluations;
+  double from = -1.0;
+  for (int k = 1; k < n; ++k) {
+    c.airspeed = s.airspeed * k / n;
+    c.climb_rate = s.climb_rate * k / n;
+    c.initial_z = guess;
+    const TiltrotorTrimResult q = trim_average(v, env, c);
+    iterations += q.iterations;
+    evaluations += q.evaluations;
+    if (q.converged) {
+      if (guess.size() == 0) from = c.airspeed;
+      guess = q.z;
+    }
+  }
+  if (guess.size() == 0) return r;
+  c = s;
+  c.initial_z = guess;
+  TiltrotorTrimResult q = trim_average(v, env, c);
+  q.iterations += iterations;
+  q.evaluations += evaluations;
+  if (q.status == "solver_failure") return r;
+  if (q.converged) q.message += " (continuation in airspeed from " + fmt(from, 1) + " m/s)";
+  confirm_control_limit(v, env, c, q);
+  return q;
 }
 
 }  // namespace
 
 TiltrotorTrimResult trim_tiltrotor(const TiltrotorVehicle& v, const Environment& env, const TiltrotorTrimSpec& s) {
-  if (load_form_of(v) == LoadForm::revolution_average) return trim_average(v, env, s);
+  if (load_form_of(v) == LoadForm::revolution_average) return trim_average_robust(v, env, s);
   const TiltrotorVehicle avg(with_load_form(v.params(), LoadForm::revolution_average));
-  TiltrotorTrimResult r = trim_average(avg, env, s);
+  TiltrotorTrimResult r = trim_average_robust(avg, env, s);
   // Individual blades: blade states from the harmonic solution, then settle (rotor only).
   const int na = avg.rotor_state_size(), nb = v.rotor_state_size();
   Vec x(static_cast<Eigen::Index>(v.states().size()));
@@ -284,6 +458,9 @@ nlohmann::json to_json(const TiltrotorVehicle& v, const TiltrotorTrimResult& r) 
   nlohmann::json j;
   j["converged"] = r.converged;
   j["within_limits"] = r.within_limits;
+  j["status"] = r.status;
+  if (r.status == "controls") j["limit_confirmed"] = r.limit_confirmed;
+  j["wing_stalled"] = r.wing_stalled;
   j["message"] = r.message;
   j["residual_norm"] = r.residual;
   j["iterations"] = r.iterations;
@@ -323,6 +500,8 @@ nlohmann::json to_json(const TiltrotorVehicle& v, const TiltrotorTrimResult& r) 
                      {"mean_accel_b_m_s2", {r.mean_accel_b.x(), r.mean_accel_b.y(), r.mean_accel_b.z()}},
                      {"mean_ang_accel_b_rad_s2", {r.mean_ang_accel_b.x(), r.mean_ang_accel_b.y(), r.mean_ang_accel_b.z()}}};
   for (Eigen::Index i = 0; i < r.x.size(); ++i) j["state"][v.states()[static_cast<std::size_t>(i)].name] = r.x(i);
+  for (std::size_t i = 0; i < r.residual_names.size() && static_cast<Eigen::Index>(i) < r.residuals.size(); ++i)
+    j["residuals"][r.residual_names[i]] = r.residuals(static_cast<Eigen::Index>(i));
   for (std::size_t i = 0; i < r.unknown_names.size(); ++i) j["unknowns"][r.unknown_names[i]] = r.z(static_cast<Eigen::Index>(i));
   return j;
 }

@@ -28,11 +28,13 @@
 //! drive train frozen at the trim) for `settle_revolutions` revolutions at 5 deg azimuth steps
 //! (RK4). The periodicity error (state change over the last revolution) and the mean body
 //! accelerations over that revolution are reported.
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "fdyn/analysis/trim_solver.hpp"
 #include "fdyn/vehicle/tiltrotor.hpp"
 
 namespace fdyn {
@@ -52,6 +54,9 @@ struct TiltrotorTrimSpec {
   //! Initial guess (the `z` of a previous result with the same unknowns, e.g. the neighbour
   //! in a trim map); empty = the built-in guess.
   Vec initial_z;
+  //! Per-iteration trace of the solver (`fdyn trim --trace`): the iterate and the residual and
+  //! unknown names; may be empty.
+  std::function<void(const TrimIterate&, const std::vector<std::string>& residual_names)> trace;
 };
 
 struct TiltrotorTrimResult {
@@ -59,11 +64,23 @@ struct TiltrotorTrimResult {
   Vec z;                     //!< the unknowns (average form)
   std::vector<std::string> unknown_names;
   double residual = 0.0;     //!< scaled residual norm (average form)
+  Vec residuals;             //!< the scaled residual vector (average form)
+  std::vector<std::string> residual_names;
   int iterations = 0;
   int evaluations = 0;
   bool converged = false;    //!< the equations are satisfied (regardless of limits)
   bool within_limits = false;  //!< converged and every control and the power within limits
   bool power_exceeded = false;
+  bool control_limited = false;  //!< not converged: a control at its limit binds
+  bool wing_stalled = false;     //!< the wing beyond its section's c_l,max angle (at the result)
+  //! "ok" (trimmed within limits), "power" (an equilibrium needing more than the installed
+  //! power), "stall" (no equilibrium: wing stall), "controls" (no equilibrium: a control limit
+  //! binds), "solver_failure" (no equilibrium found and no limit identified).
+  std::string status;
+  //! status "controls": confirmed by a converged solve with wider control ranges (the
+  //! equilibrium exists only beyond the limit); false: the closest point within the limits
+  //! has the control at its limit, but no equilibrium was found beyond it either.
+  bool limit_confirmed = false;
   std::vector<std::string> limits_exceeded;  //!< e.g. "collective 23.1 deg > max 20 deg"
   std::string message;       //!< "trimmed", which limit binds, or why it failed
   double turn_rate = 0.0;    //!< [rad/s] about the vertical (positive = nose left), 0 straight
@@ -78,6 +95,9 @@ struct TiltrotorTrimResult {
 
 //! Trims any tiltrotor (either rotor fidelity, see above).
 TiltrotorTrimResult trim_tiltrotor(const TiltrotorVehicle& v, const Environment& env, const TiltrotorTrimSpec& s);
+
+//! Stall angle of the wing section [rad]: the angle of its maximum c_l (scan 0..30 deg).
+double wing_stall_angle(const TiltrotorParams& p);
 
 //! A copy of the vehicle's parameters with both rotors switched to `form`.
 TiltrotorParams with_load_form(const TiltrotorParams& p, LoadForm form);
