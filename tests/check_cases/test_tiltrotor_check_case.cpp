@@ -12,7 +12,10 @@
 // converged secant iteration (the old fixed 5 chord iterations were not converged on the stalled,
 // rotor-washed wing strips in hover): vs d5b6cf6 the hover trim power moved by 1.3e-7 relative and
 // the controls by < 1e-5 deg, the 130/220 km/h trims by < 1e-10; after 5 s of free flight the pitch
-// attitude differs by 5e-5 deg. Regenerate
+// attitude differs by 5e-5 deg. Rewritten again (branch trim2) after the intended model change
+// of the rotor wake at the wing to the skewed cylinder from the disk plane (aero/loads.hpp
+// RotorWash::disk_normal_b): the hover and 220 km/h airplane trims are unchanged (the wake there
+// runs along the shaft), the 130 km/h helicopter trim power moved from 185.3 to 152.0 kW. Regenerate
 // only after an intended model change: FDYN_WRITE_TILTROTOR_REF=<file> build/fdyn_tests
 // --gtest_filter='TiltrotorCheckCase.*'.
 // Tolerances: derivative 1e-9 relative to the largest |xdot| component of its group (exact
