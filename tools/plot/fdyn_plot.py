@@ -21,6 +21,13 @@ paper 001 (high angle of attack; figures 5-16 of Zakharov & Leonov):
   eigen_real_<name>    real parts of the eigenvalues vs t (Figs. 9-11), zero line marked
   hurwitz_<name>       Y_C, sigma_na, sigma_nk vs t with their thresholds (Fig. 16)
   splane               eigenvalues in the s-plane with damping-ratio rays
+trim map (a `fdyn trim-map` folder: trim_map.csv, power_curve.csv):
+  trim_corridor        conversion corridor in the V x delta plane: trimmed cells, trimmed with
+                       the wing beyond stall, power-limited, control-limited, wing-stall and
+                       solver-failure cells marked, with the corridor boundaries (lowest and
+                       highest trimmed speed per nacelle angle)
+  trim_power           power required vs V in helicopter (delta max) and airplane (delta min)
+                       mode with the installed-power limit line
 Anything else with a time column: <name>_other, all its columns.
 
 Exit codes: 0 ok, 2 bad input (no folder, nothing to plot).
@@ -331,6 +338,78 @@ def corridor(c, runs, out, fmts, written):
     save(fig, out, "corridor", fmts, written)
 
 
+TRIM_STATUS = [  # status in trim_map.csv -> marker, colour, legend label
+    ("ok", "o", "tab:green", "trimmed within limits"),
+    ("ok_stalled", "o", "tab:olive", "trimmed, wing beyond stall angle"),
+    ("power", "s", "tab:red", "power limit"),
+    ("controls", "^", "tab:purple", "control limit"),
+    ("stall", "v", "tab:orange", "no trim: wing stall"),
+    ("solver_failure", "x", "k", "no trim found (solver)"),
+]
+
+
+def trim_map_figures(d, out, fmts, written):
+    """Conversion corridor and power curves of a `fdyn trim-map` output folder."""
+    path = os.path.join(d, "trim_map.csv")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise ValueError("%s: no rows" % path)
+
+    def num(r, k):
+        try:
+            return float(r[k])
+        except (KeyError, ValueError):
+            return float("nan")
+
+    fig, ax = plt.subplots(figsize=(8, 5.2))
+    for key, mk, col, lab in TRIM_STATUS:
+        sel = [r for r in rows if (r["status"] if not (r["status"] == "ok" and r.get("wing_stalled (-)") == "1")
+                                   else "ok_stalled") == key]
+        if sel:
+            ax.scatter([num(r, "V (m/s)") for r in sel], [num(r, "delta (deg)") for r in sel], marker=mk, s=60,
+                       color=col, label=lab, zorder=3)
+    # Corridor boundaries: lowest and highest speed trimmed within limits at each nacelle angle.
+    lo, hi = {}, {}
+    for r in rows:
+        if r["status"] == "ok":
+            dd, v = num(r, "delta (deg)"), num(r, "V (m/s)")
+            lo[dd] = min(lo.get(dd, v), v)
+            hi[dd] = max(hi.get(dd, v), v)
+    ds = sorted(lo)
+    if ds:
+        ax.plot([lo[x] for x in ds], ds, color="tab:blue", lw=2, label="corridor boundary (low speed)")
+        ax.plot([hi[x] for x in ds], ds, color="tab:blue", lw=2, ls="--", label="corridor boundary (high speed)")
+        ax.fill_betweenx(ds, [lo[x] for x in ds], [hi[x] for x in ds], color="tab:green", alpha=0.08)
+    ax.set_xlabel("V (m/s)")
+    ax.set_ylabel("δ nacelle (deg)")
+    ax.set_title("Conversion corridor: trim over V × δ (fdyn trim-map)")
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5))
+    fig.tight_layout()
+    save(fig, out, "trim_corridor", fmts, written)
+
+    pc = os.path.join(d, "power_curve.csv")
+    if os.path.isfile(pc):
+        t = Table(pc)
+        fig, ax = plt.subplots(figsize=(7.5, 4.8))
+        V = t["V"]
+        for n, lab, col in (("power_helicopter", "helicopter mode (δ max)", "tab:blue"),
+                            ("power_airplane", "airplane mode (δ min)", "tab:orange")):
+            if t.has(n):
+                ax.plot(V, t[n], marker="o", color=col, lw=1.5, label=lab)
+        if t.has("power_available"):
+            pav = [p for p in t["power_available"] if not math.isnan(p)]
+            if pav:
+                ax.axhline(max(pav), color="tab:red", ls="--", lw=1.2, label="installed power %.0f kW" % max(pav))
+        ax.set_xlabel("V (m/s)")
+        ax.set_ylabel("P required (kW)")
+        ax.set_ylim(bottom=0)
+        ax.legend(loc="best")
+        ax.set_title("Power required vs speed, level flight (fdyn trim-map)")
+        fig.tight_layout()
+        save(fig, out, "trim_power", fmts, written)
+
+
 def as_list(x):
     return x if isinstance(x, list) else [x]
 
@@ -363,6 +442,12 @@ def main():
         with open(ap_path) as f:
             analyses = json.load(f)
     written = []
+    if os.path.isfile(os.path.join(a.dir, "trim_map.csv")):
+        try:
+            trim_map_figures(a.dir, out, fmts, written)
+        except (ValueError, OSError, csv.Error, KeyError) as e:
+            print("fdyn plot: error: %s: %s" % (a.dir, e), file=sys.stderr)
+            return 2
     runs = []
     tilt_runs = []
     for t in tables:
@@ -409,7 +494,8 @@ def main():
             sets = [("eigenvalues", complex_points(ev))]
         splane(sets, out, fmts, written)
     if not written:
-        print("fdyn plot: error: nothing to plot in %s (no CSV with a \"t (s)\" column)" % a.dir, file=sys.stderr)
+        print("fdyn plot: error: nothing to plot in %s (no CSV with a \"t (s)\" column, no trim_map.csv)" % a.dir,
+              file=sys.stderr)
         return 2
     for p in written:
         print(p)
