@@ -1,7 +1,10 @@
 // Tiltrotor benchmark (paper-000 aircraft, data/vehicles/tiltrotor_paper000.yaml): time per
 // derivative evaluation and real-time factor of free flight from the hover trim, per rotor
-// fidelity. Individual blades: RK4 at 36 steps per revolution (Omega = 80 rad/s -> 2.18 ms);
-// revolution average: RK4 at 10 ms. Target (issue 4): >= 255x real time with individual blades.
+// fidelity and step policy. Individual blades: RK4 5 ms, the scenarios' policy (2 steps per 10 ms
+// controller period, 15.7 steps per revolution at 80 rad/s; accuracy: bench_tiltrotor_steps and the
+// step-convergence test of the autopilot cases), and RK4 at 36 steps per revolution (2.18 ms, the
+// fine reference); revolution average: RK4 at 10 ms. Target (issue 4): >= 255x real time with
+// individual blades.
 #include <benchmark/benchmark.h>
 
 #include "fdyn/sim/runner.hpp"
@@ -29,14 +32,19 @@ struct Setup {
     x0 = v->initial_state(ic, env);
     u0 = tr.u;
     const double Omega = p.speed_schedule(0.5 * kPi);
-    step = form == LoadForm::individual_blades ? 2.0 * kPi / Omega / 36.0 : 0.01;
+    step = form == LoadForm::individual_blades ? kScenarioStep : kAverageStep;
+    fine_step = 2.0 * kPi / Omega / kFineStepsPerRev;
   }
+  double fine_step = 0.0;
+  static constexpr double kScenarioStep = 0.005;  //!< [s] data/scenarios/tiltrotor_case*.yaml
+  static constexpr double kAverageStep = 0.01;    //!< [s] revolution average
+  static constexpr double kFineStepsPerRev = 36.0;
 };
 const Setup& setup(int form) {
   static const Setup blades(LoadForm::individual_blades), average(LoadForm::revolution_average);
-  return form == 0 ? blades : average;
+  return form == 1 ? average : blades;
 }
-const char* kForms[] = {"individual_blades", "revolution_average"};
+const char* kForms[] = {"individual_blades RK4 5 ms", "revolution_average RK4 10 ms", "individual_blades RK4 36 steps/rev"};
 }  // namespace
 
 static void BM_TiltrotorDerivative(benchmark::State& st) {
@@ -59,7 +67,7 @@ static void BM_TiltrotorFreeFlight(benchmark::State& st) {
   rs.duration = 5.0;
   rs.output_period = 0.05;
   rs.integrator.method = IntegratorSettings::Method::rk4;
-  rs.integrator.step = s.step;
+  rs.integrator.step = st.range(0) == 2 ? s.fine_step : s.step;
   double sim = 0;
   for (auto _ : st) {
     const RunResult r = simulate(*s.v, s.env, s.x0, s.u0, {}, rs);
@@ -68,5 +76,5 @@ static void BM_TiltrotorFreeFlight(benchmark::State& st) {
   }
   st.counters["real_time_factor"] = benchmark::Counter(sim, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_TiltrotorFreeFlight)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TiltrotorFreeFlight)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
