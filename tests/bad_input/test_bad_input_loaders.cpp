@@ -4,6 +4,8 @@
 // it in one way, and expects one InputError naming the file and the field.
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <fstream>
 #include <functional>
 #include <regex>
@@ -31,6 +33,9 @@ struct LoaderCase {
   std::function<void(const fs::path&)> load;
   const char* missing_msg = "missing required field";  // how this loader words a missing field
 };
+//! gtest prints the parameter by name (not as a byte dump) in test logs.
+void PrintTo(const LoaderCase& c, std::ostream* os) { *os << c.name; }
+
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
