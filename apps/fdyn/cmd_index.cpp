@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "fdyn/io/errors.hpp"
+#include "fdyn/io/markup.hpp"
 #include "fdyn/io/output.hpp"
 #include "results_commands.hpp"
 
@@ -19,19 +20,7 @@ namespace {
 
 constexpr std::size_t kMaxMetrics = 10;  //!< metrics shown per entry
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+std::string esc(const std::string& s) { return xml_escape(s); }
 
 // URL path segment: percent-encode everything but unreserved characters.
 std::string url(const std::string& s) {

@@ -4,24 +4,10 @@
 #include <stdexcept>
 
 #include "fdyn/io/geodesy.hpp"
+#include "fdyn/io/markup.hpp"
 
 namespace fdyn {
 
-namespace {
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-}  // namespace
 
 void write_kml(std::ostream& os, const std::vector<KmlTrack>& tracks, const KmlOptions& opt) {
   iso_time_plus(opt.reference_time, 0.0);  // validates the format
