@@ -6,17 +6,13 @@
 
 #include "fdyn/sim/integrator.hpp"
 #include "fdyn/vehicle/tiltrotor_trim.hpp"
+#include "../support/tiltrotor_fixture.hpp"
 
 namespace fdyn {
 namespace {
 
-const std::filesystem::path kFile = std::filesystem::path(FDYN_SOURCE_DIR) / "data/vehicles/tiltrotor_paper000.yaml";
-
-const TiltrotorVehicle& averaged() {
-  static const TiltrotorVehicle v(
-      with_load_form(read_tiltrotor_params(ConfigNode::load_file(kFile)), LoadForm::revolution_average));
-  return v;
-}
+const std::filesystem::path& kFile = test::kTiltrotorFile;
+const TiltrotorVehicle& averaged() { return test::tiltrotor_averaged(); }
 
 Environment still_air() {
   Environment env;

@@ -7,18 +7,14 @@
 #include "fdyn/sim/runner.hpp"
 #include "fdyn/sim/scenario.hpp"
 #include "fdyn/vehicle/tiltrotor_trim.hpp"
+#include "../support/tiltrotor_fixture.hpp"
 #include "../support/test_util.hpp"
 
 namespace fdyn {
 namespace {
 
-const std::filesystem::path kFile = std::filesystem::path(FDYN_SOURCE_DIR) / "data/vehicles/tiltrotor_paper000.yaml";
-
-const TiltrotorVehicle& averaged() {
-  static const TiltrotorVehicle v(
-      with_load_form(read_tiltrotor_params(ConfigNode::load_file(kFile)), LoadForm::revolution_average));
-  return v;
-}
+const std::filesystem::path& kFile = test::kTiltrotorFile;
+const TiltrotorVehicle& averaged() { return test::tiltrotor_averaged(); }
 
 // Kinematics of a steady coordinated turn (any flight-mechanics text, e.g. Etkin & Reid 4.x):
 // turn rate omega = g tan(phi) / V with phi the bank of the lift vector. The solver imposes
