@@ -39,6 +39,19 @@ Vec residual3(const HA& veh, const Environment& env, const Vec& x, const Vec& u)
   r << xd[HA::kV], xd[HA::kAlpha], xd[HA::kOmegaZ];
   return r;
 }
+
+//! Solves e.problem with residuals Vdot, alphadot, omega_z-dot of the state and inputs that
+//! `build(z, x, u)` makes from the unknowns, and fills e.trim, e.x, e.u.
+template <class Build>
+void solve_equilibrium(const HA& veh, const Environment& env, const Build& build, Equilibrium& e) {
+  e.problem.residual = [&veh, &env, build](const Vec& z, Vec& r) {
+    Vec x, u;
+    build(z, x, u);
+    r = residual3(veh, env, x, u);
+  };
+  e.trim = solve_trim(e.problem);
+  build(e.trim.z, e.x, e.u);
+}
 }  // namespace
 
 Equilibrium trim_level_flight(const HA& veh, const Environment& env, double V, double H, double alpha_guess,
@@ -58,13 +71,7 @@ Equilibrium trim_level_flight(const HA& veh, const Environment& env, double V, d
     u = Vec(2);
     u << z[1], z[2];
   };
-  e.problem.residual = [&veh, &env, build](const Vec& z, Vec& r) {
-    Vec x, u;
-    build(z, x, u);
-    r = residual3(veh, env, x, u);
-  };
-  e.trim = solve_trim(e.problem);
-  build(e.trim.z, e.x, e.u);
+  solve_equilibrium(veh, env, build, e);
   return e;
 }
 
@@ -85,13 +92,7 @@ Equilibrium trim_equilibrium(const HA& veh, const Environment& env, double phi, 
     u = Vec(2);
     u << phi, thrust;
   };
-  e.problem.residual = [&veh, &env, build](const Vec& z, Vec& r) {
-    Vec x, u;
-    build(z, x, u);
-    r = residual3(veh, env, x, u);
-  };
-  e.trim = solve_trim(e.problem);
-  build(e.trim.z, e.x, e.u);
+  solve_equilibrium(veh, env, build, e);
   return e;
 }
 
