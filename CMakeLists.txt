@@ -16,6 +16,9 @@ option(FDYN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" 
 option(FDYN_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# fdyn never reads errno after a math call: without errno, sqrt is the bare instruction (same
+# correctly rounded result, no hidden library call; measured: -1 % instructions in the blade-element loop).
+add_compile_options(-fno-math-errno)
 # GCC 12 reports false -Wrestrict positives inside libstdc++ string code (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
