@@ -116,6 +116,13 @@ int run(const RotorArgs& a) {
 void register_rotor(CLI::App& app, Action& action) {
   auto args = std::make_shared<RotorArgs>();
   auto* cmd = app.add_subcommand("rotor", "Isolated-rotor performance: hover and forward-flight sweeps of a rotor file");
+  cmd->footer(
+      "Prints one row per point (CT, CQ, CT/sigma, figure of merit, inflow, flapping a0/a1/b1, thrust, power),\n"
+      "trimmed in flapping and inflow; exit 3 if a point does not converge.\n\n"
+      "Examples:\n"
+      "  fdyn rotor data/rotors/paper000_rotor.yaml --collective 0 16 2\n"
+      "  fdyn rotor data/rotors/paper000_rotor.yaml --collective 8 --mu 0.05 0.3 0.05 --shaft-angle 5\n"
+      "  fdyn rotor data/rotors/paper000_rotor.yaml --inflow bemt --json out/rotor_hover.json");
   cmd->add_option("ROTOR_FILE", args->file, "rotor file (data/rotors/*.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--collective", args->collective, "collective at 0.7 R [deg]: FROM TO STEP, or one value")->expected(1, 3);
   cmd->add_option("--mu", args->mu, "advance ratio: FROM TO STEP, or one value (default: hover)")->expected(1, 3);
