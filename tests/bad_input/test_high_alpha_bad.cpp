@@ -6,6 +6,7 @@
 
 #include "fdyn/io/errors.hpp"
 #include "fdyn/vehicle/high_alpha.hpp"
+#include "../support/test_util.hpp"
 
 namespace fdyn {
 namespace {
@@ -20,8 +21,9 @@ std::string base() {
 }
 
 std::string load_error(const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / "fdyn_ha_bad.yaml";
-  std::ofstream(p) << text;
+  // A folder of this process's own: ctest runs the tests of this file in parallel processes.
+  static const test::TempDir dir;
+  const auto p = dir.write("fdyn_ha_bad.yaml", text);
   try {
     load_vehicle(p);
   } catch (const InputError& e) {

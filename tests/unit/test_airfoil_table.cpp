@@ -6,6 +6,7 @@
 #include "fdyn/aero/airfoil.hpp"
 #include "fdyn/io/errors.hpp"
 #include "fdyn/math/types.hpp"
+#include "../support/test_util.hpp"
 
 using namespace fdyn;
 
@@ -51,11 +52,8 @@ TEST(AirfoilTable, LinearModelAndBadInput) {
   const auto lin = load_airfoil(kData + "paper_linear.yaml");
   EXPECT_NEAR(lin->lift_slope(), 6.13, 1e-12);
   EXPECT_NEAR(lin->coefficients(deg2rad(30.0)).cl, 6.13 * deg2rad(15.0), 1e-9);  // held beyond 15 deg
-  auto tmp = [](const std::string& n, const std::string& t) {
-    const auto p = std::filesystem::temp_directory_path() / n;
-    std::ofstream(p) << t;
-    return p;
-  };
+  const test::TempDir dir;  // own folder: tests run in parallel processes
+  auto tmp = [&dir](const std::string& n, const std::string& t) { return dir.write(n, t); };
   EXPECT_THROW(load_airfoil(tmp("af1.yaml", "model: table\nrows: [[-90, 0, 1, 0], [90, 0, 1, 0]]\n")), InputError);
   EXPECT_THROW(load_airfoil(tmp("af2.yaml", "model: table\nrows: [[-180, 0, 0.1, 0], [10, 1, 0.1, 0], [5, 0, 0.1, 0], [180, 0, 0.1, 0]]\n")), InputError);
   EXPECT_THROW(load_airfoil(tmp("af3.yaml", "model: tabel\n")), InputError);

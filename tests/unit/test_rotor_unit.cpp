@@ -7,15 +7,15 @@
 #include "fdyn/io/errors.hpp"
 #include "fdyn/rotor/rotor.hpp"
 #include "fdyn/rotor/section_lookup.hpp"
+#include "../support/test_util.hpp"
 
 using namespace fdyn;
 
 namespace {
 const std::string kData = std::string(FDYN_SOURCE_DIR) + "/data/";
 std::filesystem::path write_tmp(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / name;
-  std::ofstream(p) << text;
-  return p;
+  static const test::TempDir dir;  // this process's own folder (tests run in parallel processes)
+  return dir.write(name, text);
 }
 }  // namespace
 
