@@ -8,18 +8,14 @@
 #include "fdyn/control/autopilot_analysis.hpp"
 #include "fdyn/control/autopilot_design_points.hpp"
 #include "fdyn/vehicle/tiltrotor_trim.hpp"
+#include "../support/tiltrotor_fixture.hpp"
 
 namespace fdyn {
 namespace {
 
 const std::filesystem::path kRoot = std::filesystem::path(FDYN_SOURCE_DIR);
 
-const TiltrotorVehicle& averaged() {
-  static const TiltrotorVehicle v(with_load_form(
-      read_tiltrotor_params(ConfigNode::load_file(kRoot / "data/vehicles/tiltrotor_paper000.yaml")),
-      LoadForm::revolution_average));
-  return v;
-}
+const TiltrotorVehicle& averaged() { return test::tiltrotor_averaged(); }
 
 TEST(AutopilotLinear, ClosedLoopStableWithMarginsAtAllDesignPoints) {
   const Environment env;

@@ -9,6 +9,7 @@
 #include "fdyn/analysis/linearize.hpp"
 #include "fdyn/body/rigid_body.hpp"
 #include "fdyn/vehicle/tiltrotor_linear.hpp"
+#include "../support/tiltrotor_fixture.hpp"
 
 namespace fdyn {
 namespace {
@@ -76,12 +77,7 @@ TEST(LinearizeRigidBody, MatchesAnalyticJacobian) {
   EXPECT_LT(blk(rb::kOmega, rb::kVel).norm(), 1e-9);  // no aerodynamics: no velocity coupling
 }
 
-const TiltrotorVehicle& averaged() {
-  static const TiltrotorVehicle v(with_load_form(
-      read_tiltrotor_params(ConfigNode::load_file(test::source_path("data/vehicles/tiltrotor_paper000.yaml"))),
-      LoadForm::revolution_average));
-  return v;
-}
+const TiltrotorVehicle& averaged() { return test::tiltrotor_averaged(); }
 
 // Issue 4: the tiltrotor's eigenvalues change by no more than 1 % when the difference step
 // halves (airplane cruise, full model incl. rotor states, and the residualized rigid model).

@@ -6,6 +6,7 @@
 #include "fdyn/control/tiltrotor_autopilot.hpp"
 #include "fdyn/sim/scenario.hpp"
 #include "fdyn/vehicle/tiltrotor_trim.hpp"
+#include "../support/tiltrotor_fixture.hpp"
 #include "../support/test_util.hpp"
 
 #include <fstream>
@@ -16,12 +17,7 @@ namespace {
 
 const std::filesystem::path kRoot = std::filesystem::path(FDYN_SOURCE_DIR);
 
-const TiltrotorVehicle& averaged() {
-  static const TiltrotorVehicle v(with_load_form(
-      read_tiltrotor_params(ConfigNode::load_file(kRoot / "data/vehicles/tiltrotor_paper000.yaml")),
-      LoadForm::revolution_average));
-  return v;
-}
+const TiltrotorVehicle& averaged() { return test::tiltrotor_averaged(); }
 const AutopilotParams& params() {
   static const AutopilotParams p =
       read_autopilot_params(ConfigNode::load_file(kRoot / "data/controllers/tiltrotor_autopilot.yaml"), averaged());
