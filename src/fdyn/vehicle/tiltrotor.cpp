@@ -242,10 +242,7 @@ void TiltrotorVehicle::standard_output(double t, const Vec& x, const Vec& /*u*/,
 void TiltrotorVehicle::output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const {
   TiltrotorEval e;
   evaluate(t, x, u, env, e, nullptr);
-  const RigidBodyState s = RigidBodyState::from(x.data());
-  const Vec3 v_air_b = s.v_b - s.C_bg() * env.wind_at(t, s.r_g);
-  y.resize(static_cast<Eigen::Index>(outputs_.size()));
-  standard_outputs(s.r_g, s.v_b, s.euler(), s.omega_b, v_air_b, y.data());
+  standard_output(t, x, u, env, y);  // sizes y, fills the 16 standard columns
   double* o = y.data() + kStandardOutputCount;
   auto clampu = [&](int i) { return std::clamp(u(i), p_.input_range[i][0], p_.input_range[i][1]); };
   constexpr double kRpm = 60.0 / (2.0 * kPi);
