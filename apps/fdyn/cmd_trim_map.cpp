@@ -47,8 +47,6 @@ std::vector<double> grid(const std::vector<double>& r, const char* what, double 
 struct Point {
   double V = 0, delta = 0;
   TiltrotorTrimResult r;
-  bool stalled = false;
-  std::string status;
 };
 
 int run_map(const MapArgs& a) {
@@ -85,8 +83,6 @@ int run_map(const MapArgs& a) {
       }
       guess = p.r.converged ? p.r.z : Vec();
       row[iv] = guess;
-      p.stalled = p.r.eval.wing_alpha_eff_max > stall;
-      p.status = p.r.status;
       pts.push_back(std::move(p));
     }
     prev_row = std::move(row);
@@ -108,8 +104,8 @@ int run_map(const MapArgs& a) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
       std::string lim;
       for (const auto& l : p.r.limits_exceeded) lim += (lim.empty() ? "" : "; ") + l;
-      o << num(p.V) << "," << num(p.delta) << "," << p.status << "," << (p.r.within_limits ? 1 : 0) << ","
-        << (p.stalled ? 1 : 0) << "," << num(c ? p.r.power_required / 1e3 : nan) << "," << num(p.r.power_available / 1e3)
+      o << num(p.V) << "," << num(p.delta) << "," << p.r.status << "," << (p.r.within_limits ? 1 : 0) << ","
+        << (p.r.wing_stalled ? 1 : 0) << "," << num(c ? p.r.power_required / 1e3 : nan) << "," << num(p.r.power_available / 1e3)
         << "," << num(c ? rad2deg(st.euler().theta) : nan) << "," << num(c ? rad2deg(aero_angles(st.v_b).alpha) : nan)
         << "," << num(c ? rad2deg(p.r.u(tr::kCollective)) : nan) << "," << num(c ? rad2deg(p.r.u(tr::kLongCyclic)) : nan)
         << "," << num(c ? rad2deg(p.r.u(tr::kElevator)) : nan) << "," << num(c ? p.r.eval.wing_cl : nan) << ","
@@ -153,8 +149,8 @@ int run_map(const MapArgs& a) {
     q.erase("unknowns");
     q["V_m_s"] = p.V;
     q["delta_deg"] = p.delta;
-    q["status"] = p.status;
-    q["wing_stalled"] = p.stalled;
+    q["status"] = p.r.status;
+    q["wing_stalled"] = p.r.wing_stalled;
     ok += p.r.within_limits;
     j["points"].push_back(q);
   }
@@ -174,17 +170,17 @@ int run_map(const MapArgs& a) {
       std::printf("%7.1f", *it);
       for (std::size_t i = 0; i < Vs.size(); ++i, ++k) {
         const auto& p = pts[k];
-        const char c = p.status == "ok"        ? (p.stalled ? 's' : 'o')
-                       : p.status == "power"    ? 'P'
-                       : p.status == "controls" ? (p.r.limit_confirmed ? 'C' : 'c')
-                       : p.status == "stall"    ? 'W'
+        const char c = p.r.status == "ok"        ? (p.r.wing_stalled ? 's' : 'o')
+                       : p.r.status == "power"    ? 'P'
+                       : p.r.status == "controls" ? (p.r.limit_confirmed ? 'C' : 'c')
+                       : p.r.status == "stall"    ? 'W'
                                                 : 'x';
         std::printf(" %5c", c);
       }
       std::printf("\n");
     }
     std::map<std::string, int> count;
-    for (const auto& p : pts) ++count[p.status];
+    for (const auto& p : pts) ++count[p.r.status];
     std::cerr << "fdyn trim-map: " << ok << " of " << pts.size() << " points trimmed within limits (";
     for (const auto& [k, n] : count) std::cerr << k << " " << n << (k == count.rbegin()->first ? "" : ", ");
     std::cerr << "); wrote";

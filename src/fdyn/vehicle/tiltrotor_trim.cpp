@@ -295,11 +295,6 @@ TiltrotorTrimResult trim_average(const TiltrotorVehicle& v, const Environment& e
   return r;
 }
 
-//! trim_average, and when that fails without a named limit from the built-in guess: continuation
-//! in airspeed, trimming at V k / N (k = 1..N, steps of at most kContinuationStep) each from the
-//! previous converged point (or the built-in guess while none has converged yet).
-TiltrotorTrimResult trim_average_robust(const TiltrotorVehicle& v, const Environment& env, const TiltrotorTrimSpec& s);
-
 //! A control limit found by the solver (a binding bound) is confirmed by solving again with
 //! every control range widened kRelaxedRangeFactor times about its centre: if that converges,
 //! the equilibrium exists only beyond the limit, and the value it needs is reported.
@@ -339,6 +334,9 @@ void confirm_control_limit(const TiltrotorVehicle& v, const Environment& env, co
   }
 }
 
+//! trim_average, and when that fails without a named limit from the built-in guess: continuation
+//! in airspeed, trimming at V k / N (k = 1..N, steps of at most kContinuationStep) each from the
+//! previous converged point (or the built-in guess while none has converged yet).
 TiltrotorTrimResult trim_average_robust(const TiltrotorVehicle& v, const Environment& env, const TiltrotorTrimSpec& s) {
   TiltrotorTrimResult r = trim_average(v, env, s);
   confirm_control_limit(v, env, s, r);
