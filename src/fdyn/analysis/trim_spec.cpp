@@ -1,5 +1,10 @@
 #include "fdyn/analysis/trim_spec.hpp"
 
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+
 #include "fdyn/body/rigid_body.hpp"
 #include "fdyn/io/errors.hpp"
 #include "fdyn/math/rotation.hpp"
@@ -10,6 +15,22 @@ namespace {
 // Typical magnitudes per unit for the eigenvector shares (modes()).
 constexpr double kTypVelocity = 10.0, kTypAngle = 0.1, kTypRate = 0.1, kTypLength = 10.0;
 }  // namespace
+
+ConfigNode trim_condition(const std::vector<std::pair<std::string, std::string>>& values, const std::string& origin) {
+  YAML::Emitter e;
+  e << YAML::Flow << YAML::BeginMap;
+  for (const auto& [key, text] : values) {
+    if (text.empty()) continue;
+    char* end = nullptr;
+    const double d = std::strtod(text.c_str(), &end);
+    const bool plain = end != text.c_str() && *end == '\0' && std::isfinite(d);
+    e << YAML::Key << key << YAML::Value;
+    if (plain) e << text;
+    else e << YAML::DoubleQuoted << text;
+  }
+  e << YAML::EndMap;
+  return ConfigNode::parse_string(e.c_str(), origin);
+}
 
 LinearModel TrimSpecification::linearize(const Vehicle& v, const VehicleTrim& t, const LinearizeRequest& r) const {
   return chart_linearize(v, t.env, chart(v), t.x, t.u, r);
@@ -23,6 +44,15 @@ std::vector<double> TrimSpecification::modal_scales(const Vehicle& v, const Line
 }
 
 LinearizationChart rigid_body_chart(const Vehicle& v, const std::vector<bool>& fast_extra) {
+  std::vector<ChartState> further;
+  for (int i = rb::kSize; i < static_cast<int>(v.states().size()); ++i) {
+    const std::size_t k = static_cast<std::size_t>(i - rb::kSize);
+    further.push_back({i, 1.0, k < fast_extra.size() && fast_extra[k]});
+  }
+  return rigid_body_chart_with(v, further);
+}
+
+LinearizationChart rigid_body_chart_with(const Vehicle& v, const std::vector<ChartState>& further) {
   const int nx = static_cast<int>(v.states().size());
   if (nx < rb::kSize) throw InputError("linearize: vehicle '" + v.name() + "' has no rigid-body state");
   LinearizationChart c;
@@ -42,10 +72,11 @@ LinearizationChart rigid_body_chart(const Vehicle& v, const std::vector<bool>& f
     full.push_back(-1);
   }
   for (int i = 0; i < 3; ++i) add(rb::kOmega + i, kTypRate);
-  for (int i = rb::kSize; i < nx; ++i) {
-    add(i, 1.0);
-    const std::size_t k = static_cast<std::size_t>(i - rb::kSize);
-    c.fast.back() = k < fast_extra.size() && fast_extra[k];
+  for (const ChartState& f : further) {
+    if (f.index < rb::kSize || f.index >= nx)
+      throw InputError("linearize: vehicle '" + v.name() + "' has no further state " + std::to_string(f.index));
+    add(f.index, f.typical_scale);
+    c.fast.back() = f.fast;
   }
   for (auto& s : c.coordinates)
     if (s.unit.empty()) s.unit = "-";

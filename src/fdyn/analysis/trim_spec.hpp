@@ -13,6 +13,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fdyn/analysis/linearize.hpp"
@@ -51,6 +52,12 @@ struct VehicleTrim {
   //! empty: the vehicle passed in.
   VehiclePtr vehicle;
 };
+
+//! A flight-condition mapping from (key, text) pairs as a command line or a binding gives them:
+//! a text that is a plain finite number stays a number (the key's default unit), anything else
+//! is a string such as "220 km/h" for the type's trim specification to read; empty texts are
+//! left out. `origin` names the source in error messages (e.g. "command line").
+ConfigNode trim_condition(const std::vector<std::pair<std::string, std::string>>& values, const std::string& origin);
 
 //! Coordinates of a type's linear model and the map to and from its state.
 struct LinearizationChart {
@@ -95,6 +102,15 @@ class TrimSpecification {
 //! further states (horizontal position dropped: it does not enter the dynamics in a uniform
 //! wind). `fast` marks further states that `--rigid` residualizes.
 LinearizationChart rigid_body_chart(const Vehicle& v, const std::vector<bool>& fast_extra = {});
+//! A further state of a rigid-body chart: its index in the vehicle state, its typical
+//! magnitude (SI, for the modal shares) and whether `--rigid` residualizes it.
+struct ChartState {
+  int index = 0;
+  double typical_scale = 1.0;
+  bool fast = false;
+};
+//! The rigid-body chart with only the listed further states (e.g. without a rotor azimuth).
+LinearizationChart rigid_body_chart_with(const Vehicle& v, const std::vector<ChartState>& further);
 //! The chart that keeps the listed states as they are.
 LinearizationChart subset_chart(const Vehicle& v, const std::vector<int>& keep, std::vector<double> typical_scale = {});
 

@@ -5,8 +5,9 @@
 //! the attitude quaternion replaced by the Euler angles, so that no constraint gives a spurious
 //! zero root): y_g, V_x, V_y, V_z, theta, psi, gamma, omega_x, omega_y, omega_z, delta_nacelle,
 //! rotor_speed, governor_int, engine_torque, rotor states of both rotors (revolution-average form).
-//! Derivatives by central differences with the step rule of analysis/linearize
-//! (h_i = relative_step * max(|xi_i|, 1), relative_step = cbrt(eps) by default).
+//! The chart is analysis/trim_spec's rigid-body chart with these further states; derivatives by
+//! central differences with the step rule of analysis/linearize (h_i = relative_step *
+//! max(|xi_i|, 1), relative_step = cbrt(eps) by default).
 //! `rigid`: the rotor flap/inflow states and the drive train (rotor speed, governor, engine) are
 //! residualized (quasi-steady: A_r = A_ss - A_sf A_ff^-1 A_fs, same for B, C, D), leaving the
 //! rigid body + nacelle model.
@@ -15,6 +16,7 @@
 
 #include "fdyn/analysis/linearize.hpp"
 #include "fdyn/analysis/modes.hpp"
+#include "fdyn/analysis/trim_spec.hpp"
 #include "fdyn/models/tiltrotor/tiltrotor_trim.hpp"
 
 namespace fdyn {
@@ -25,10 +27,10 @@ struct TiltrotorLinearOptions {
   std::vector<std::string> outputs;  //!< output names for C, D (empty: none)
 };
 
+//! The chart above (typical scales by unit; all further states but the nacelle fast).
+LinearizationChart tiltrotor_chart(const TiltrotorVehicle& v);
 //! `v` must use revolution-average rotors; (x, u) a trim of it.
 LinearModel linearize_tiltrotor(const TiltrotorVehicle& v, const Environment& env, const Vec& x, const Vec& u,
                                 const TiltrotorLinearOptions& o = {});
-//! Typical magnitudes of the states of a linear model (for the modal shares).
-std::vector<double> typical_scales(const LinearModel& lm);
 
 }  // namespace fdyn

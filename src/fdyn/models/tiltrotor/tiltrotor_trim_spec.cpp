@@ -58,12 +58,7 @@ std::vector<std::string> TiltrotorTrim::condition_keys() const {
 }
 
 LinearizationChart TiltrotorTrim::chart(const Vehicle& v) const {
-  // The same coordinates as linearize_tiltrotor(): rigid body, then the nacelle, drive train
-  // and rotor states (all but the nacelle fast).
-  const int extra = static_cast<int>(v.states().size()) - rb::kSize;
-  std::vector<bool> fast(static_cast<std::size_t>(std::max(0, extra)), true);
-  LinearizationChart c = rigid_body_chart(v, fast);
-  return c;
+  return tiltrotor_chart(dynamic_cast<const TiltrotorVehicle&>(v));
 }
 
 LinearModel TiltrotorTrim::linearize(const Vehicle& v, const VehicleTrim& t, const LinearizeRequest& r) const {
@@ -74,8 +69,6 @@ LinearModel TiltrotorTrim::linearize(const Vehicle& v, const VehicleTrim& t, con
   o.outputs = r.outputs;
   return linearize_tiltrotor(tv, t.env, t.x, t.u, o);
 }
-
-std::vector<double> TiltrotorTrim::modal_scales(const Vehicle&, const LinearModel& lm) const { return typical_scales(lm); }
 
 VehicleTrim TiltrotorTrim::trim(const Vehicle& veh, const Environment& env, const ConfigNode& n,
                                 const TrimRequest& req) const {

@@ -15,7 +15,6 @@ class TiltrotorTrim final : public TrimSpecification {
                    const TrimRequest& r) const override;
   LinearizationChart chart(const Vehicle& v) const override;
   LinearModel linearize(const Vehicle& v, const VehicleTrim& t, const LinearizeRequest& r) const override;
-  std::vector<double> modal_scales(const Vehicle& v, const LinearModel& lm) const override;
   std::string linearization_load_form() const override { return "revolution_average"; }
 };
 
