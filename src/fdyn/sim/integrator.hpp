@@ -49,7 +49,6 @@ class Integrator {
   IntegrationStats stats_;
   double h_next_;  // dopri5 step carried between calls
   Vec k1_, k2_, k3_, k4_, k5_, k6_, k7_, xt_, xn_, err_;
-  bool fsal_valid_ = false;
 };
 
 }  // namespace fdyn

@@ -8,7 +8,7 @@
 namespace fdyn {
 
 namespace {
-constexpr double kTimeEps = 1e-9;  // as in runner.cpp: coinciding event times
+constexpr double kTimeEps = 1e-9;  // relative: two event times closer than this coincide (no sliver steps)
 }
 
 Stepper::Stepper(VehiclePtr vehicle, Environment env, std::vector<std::shared_ptr<const Controller>> controllers,
@@ -69,6 +69,24 @@ void Stepper::reset(double t0, const Vec& x0, const Vec& u0) {
     next_sample_[c] = t_ + controllers_[c]->period();
   }
   if (continuous_) continuous_->apply(t_, u_);
+  vehicle_->output(t_, x_, u_, env_, y_);
+  check_outputs();
+}
+
+void Stepper::check_outputs() const {
+  const auto& outs = vehicle_->outputs();
+  for (Eigen::Index i = 0; i < y_.size(); ++i)
+    if (!std::isfinite(y_[i])) {
+      std::ostringstream os;
+      os << "simulation diverged at t = " << t_ << " s: output '" << outs[static_cast<std::size_t>(i)].name << "' is " << y_[i];
+      throw NumericalError(os.str());
+    }
+  const int h = vehicle_->output_index("y_g");
+  if (h >= 0 && !env_.atmosphere.in_range(y_[h])) {
+    std::ostringstream os;
+    os << "simulation left the atmosphere model's range at t = " << t_ << " s: height y_g = " << y_[h] << " m";
+    throw NumericalError(os.str());
+  }
 }
 
 void Stepper::set_inputs(const Vec& u) {
@@ -119,19 +137,8 @@ bool Stepper::advance_to(double t1) {
   // model's range, the scenario's stop height, the sane range when it stops the run.
   if (continuous) continuous->apply(t_, u_);
   v.output(t_, x_, u_, env_, y_);
-  const auto& outs = v.outputs();
-  for (Eigen::Index i = 0; i < y_.size(); ++i)
-    if (!std::isfinite(y_[i])) {
-      std::ostringstream os;
-      os << "simulation diverged at t = " << t_ << " s: output '" << outs[static_cast<std::size_t>(i)].name << "' is " << y_[i];
-      throw NumericalError(os.str());
-    }
+  check_outputs();
   const int h = v.output_index("y_g");
-  if (h >= 0 && !env_.atmosphere.in_range(y_[h])) {
-    std::ostringstream os;
-    os << "simulation left the atmosphere model's range at t = " << t_ << " s: height y_g = " << y_[h] << " m";
-    throw NumericalError(os.str());
-  }
   if (stop_below_height_ && h >= 0 && y_[h] < *stop_below_height_) {
     std::ostringstream os;
     os << "height fell below " << *stop_below_height_ << " m at t = " << t_ << " s";

@@ -3,11 +3,11 @@
 //! (the Python module, a co-simulation, a learning agent) can set inputs and advance time in
 //! chunks of its choice and read the state and outputs in between.
 //!
-//! The loop is the runner's: the integrator keeps its state across calls (the dopri5 step
-//! size carries over), time is cut at every controller sample instant, controllers are sampled
-//! exactly as simulate() samples them, and the state is normalised and checked after every
-//! integrator step (NumericalError naming the time and variable). Advancing to the runner's
-//! output instants t0 + k / output_rate reproduces simulate() bit for bit.
+//! simulate() (sim/runner.hpp) is this loop advanced to its output instants t0 + k / output_rate
+//! with a history row recorded after each. The integrator keeps its state across calls (the
+//! dopri5 step size carries over), time is cut at every controller sample instant, and the
+//! state is normalised and checked after every integrator step (NumericalError naming the time
+//! and variable).
 #include <memory>
 #include <optional>
 #include <vector>
@@ -42,6 +42,9 @@ class Stepper {
   const Vec& inputs() const { return u_; }
   //! The vehicle outputs y(t, x, u) at the current time (display units).
   const Vec& outputs();
+  //! The vehicle outputs as computed at the end of the last reset() or advance_to(), without a
+  //! new evaluation (set_inputs() does not update them).
+  const Vec& last_outputs() const { return y_; }
   //! The outputs of controller c (its history columns) at the current time.
   Vec controller_outputs(std::size_t c) const;
   bool stopped() const { return stopped_; }
@@ -53,6 +56,8 @@ class Stepper {
 
  private:
   void check(double t, Vec& x) const;
+  //! Finite outputs, height inside the atmosphere model's range (NumericalError otherwise).
+  void check_outputs() const;
   VehiclePtr vehicle_;
   Environment env_;
   std::vector<std::shared_ptr<const Controller>> controllers_;
