@@ -27,36 +27,15 @@ void add_condition_options(CLI::App* cmd, ConditionArgs& c) {
   cmd->add_option("--sideslip", c.sideslip, "sideslip [deg] (straight flight only); default 0");
 }
 
-namespace {
-std::string yaml_value(const std::string& v, const char* opt) {
-  if (v.find_first_of("\"\\\n:{}[]#") != std::string::npos || v.empty())
-    throw InputError(std::string("--") + opt + ": expected a number with an optional unit, got '" + v + "'");
-  return "\"" + v + "\"";
-}
-}  // namespace
-
 ConfigNode condition_node(const ConditionArgs& c) {
-  std::ostringstream y;
-  y << "{";
-  bool first = true;
-  auto put = [&](const char* key, const std::string& v, const char* opt) {
-    if (v.empty()) return;
-    // A bare number stays a YAML number (default unit); anything else is a "<value> <unit>" string.
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    const bool plain = end && *end == '\0' && std::isfinite(d);
-    y << (first ? "" : ", ") << key << ": " << (plain ? v : yaml_value(v, opt));
-    first = false;
-  };
-  put("speed", c.speed, "speed");
-  put("nacelle", c.nacelle, "nacelle");
-  put("height", c.height, "height");
-  put("climb_rate", c.climb_rate, "climb-rate");
-  put("bank", c.bank, "bank");
-  put("heading", c.heading, "heading");
-  put("sideslip", c.sideslip, "sideslip");
-  y << "}";
-  return ConfigNode::parse_string(y.str(), "command line");
+  return trim_condition({{"speed", c.speed},
+                         {"nacelle", c.nacelle},
+                         {"height", c.height},
+                         {"climb_rate", c.climb_rate},
+                         {"bank", c.bank},
+                         {"heading", c.heading},
+                         {"sideslip", c.sideslip}},
+                        "command line");
 }
 
 Environment read_environment_file(const std::string& file) {

@@ -1,0 +1,256 @@
+//! fdyn.Simulation and fdyn.Batch: sim/stepper driven from Python, one simulation or many on a
+//! thread pool with the GIL released.
+#include "bindings.hpp"
+
+namespace fdyn::py_binding {
+
+namespace {
+
+struct PySimulation {
+  std::unique_ptr<Stepper> stepper;
+  double t0 = 0.0, duration = 0.0, output_period = 0.0;
+  Vec x0, u0;
+  std::string name;
+};
+
+PySimulation sim_from_scenario(const std::filesystem::path& file, const Overrides& ov, bool controllers) {
+  Scenario s = load_scenario_file(file, ov);
+  PySimulation p;
+  p.stepper = std::make_unique<Stepper>(s.vehicle, s.environment,
+                                        controllers ? s.controllers : std::vector<std::shared_ptr<const Controller>>{},
+                                        s.run.integrator, s.run.stop_below_height);
+  p.stepper->use_run_settings(s.run);
+  p.t0 = s.run.t0;
+  p.duration = s.run.duration;
+  p.output_period = s.run.output_period;
+  p.x0 = s.x0;
+  p.u0 = s.u0;
+  p.name = s.name;
+  p.stepper->reset(p.t0, p.x0, p.u0);
+  return p;
+}
+
+PySimulation sim_from_vehicle(const PyVehicle& pv, const py::object& x0, const py::object& u0, const py::object& initial,
+                              const py::object& environment, const py::object& integrator, double t0) {
+  auto node = [](const py::object& o, const char* what) {
+    YAML::Emitter e;
+    e << YAML::Flow << to_yaml(o, what);
+    return ConfigNode::parse_string(e.c_str(), what);
+  };
+  Environment env = environment.is_none() ? Environment{} : read_environment(node(environment, "environment"));
+  IntegratorSettings is = integrator.is_none() ? IntegratorSettings{} : read_integrator(node(integrator, "integrator"));
+  PySimulation p;
+  p.t0 = t0;
+  p.output_period = 0.02;  // the scenario default (50 Hz)
+  p.name = pv.v->name();
+  if (!x0.is_none()) p.x0 = x0.cast<Vec>();
+  else {
+    InitialCondition ic;
+    if (!initial.is_none()) ic = read_initial_condition(node(initial, "initial"));
+    p.x0 = pv.v->initial_state(ic, env);
+  }
+  p.u0 = u0.is_none() ? pv.v->default_input() : u0.cast<Vec>();
+  p.stepper = std::make_unique<Stepper>(pv.v, std::move(env), std::vector<std::shared_ptr<const Controller>>{}, is);
+  p.stepper->reset(p.t0, p.x0, p.u0);
+  return p;
+}
+
+Vec inputs_from(const Stepper& st, const py::object& inputs) {
+  if (py::isinstance<py::dict>(inputs)) {
+    Vec u = st.inputs();
+    for (auto [k, v] : inputs.cast<py::dict>()) {
+      const std::string n = py::str(k).cast<std::string>();
+      const int i = st.vehicle().input_index(n);
+      if (i < 0) {
+        std::string list;
+        for (const auto& s : st.vehicle().inputs()) list += (list.empty() ? "" : ", ") + s.name;
+        throw InputError("inputs: unknown input '" + n + "' of vehicle '" + st.vehicle().name() + "' (inputs: " + list + ")");
+      }
+      u[i] = v.cast<double>();
+    }
+    return u;
+  }
+  return inputs.cast<Vec>();
+}
+
+struct PyBatch {
+  std::vector<std::shared_ptr<PySimulation>> sims;
+  std::unique_ptr<ThreadPool> pool;
+};
+
+// Runs fn(i) for each simulation with the GIL released; raises the first failure (lowest index).
+void batch_for(PyBatch& b, const std::function<void(std::size_t)>& fn) {
+  std::vector<std::exception_ptr> err(b.sims.size());
+  {
+    py::gil_scoped_release nogil;
+    b.pool->parallel_for(b.sims.size(), [&](std::size_t i) {
+      try {
+        fn(i);
+      } catch (...) {
+        err[i] = std::current_exception();
+      }
+    });
+  }
+  for (std::size_t i = 0; i < err.size(); ++i)
+    if (err[i]) {
+      try {
+        std::rethrow_exception(err[i]);
+      } catch (const InputError& e) {
+        throw InputError("simulation " + std::to_string(i) + ": " + e.what());
+      } catch (const NumericalError& e) {
+        throw NumericalError("simulation " + std::to_string(i) + ": " + e.what());
+      }
+    }
+}
+
+template <class Get>
+py::array_t<double> stack(const PyBatch& b, std::size_t width, Get get) {
+  py::array_t<double> a({static_cast<py::ssize_t>(b.sims.size()), static_cast<py::ssize_t>(width)});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < b.sims.size(); ++i) {
+    const Vec& v = get(*b.sims[i]->stepper);
+    for (std::size_t j = 0; j < width; ++j) m(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = v[static_cast<Eigen::Index>(j)];
+  }
+  return a;
+}
+}  // namespace
+
+void bind_stepping(py::module_& m) {
+  py::class_<PySimulation, std::shared_ptr<PySimulation>>(m, "Simulation")
+      .def_readonly("t0", &PySimulation::t0)
+      .def_readonly("duration", &PySimulation::duration)
+      .def_readonly("output_period", &PySimulation::output_period)
+      .def_readonly("name", &PySimulation::name)
+      .def_readonly("x0", &PySimulation::x0)
+      .def_readonly("u0", &PySimulation::u0)
+      .def_property_readonly("t", [](const PySimulation& s) { return s.stepper->t(); })
+      .def_property_readonly("state", [](const PySimulation& s) { return s.stepper->state(); })
+      .def_property_readonly("inputs", [](const PySimulation& s) { return s.stepper->inputs(); })
+      .def_property_readonly("outputs", [](PySimulation& s) { return Vec(s.stepper->outputs()); })
+      .def_property_readonly("controller_outputs",
+                             [](const PySimulation& s) {
+                               py::dict d;
+                               for (std::size_t c = 0; c < s.stepper->controllers().size(); ++c) {
+                                 const Vec y = s.stepper->controller_outputs(c);
+                                 const auto& sig = s.stepper->controllers()[c]->outputs();
+                                 for (std::size_t i = 0; i < sig.size(); ++i) d[py::str(sig[i].name)] = y[static_cast<Eigen::Index>(i)];
+                               }
+                               return d;
+                             })
+      .def_property_readonly("stopped", [](const PySimulation& s) { return s.stepper->stopped(); })
+      .def_property_readonly("stop_reason", [](const PySimulation& s) { return s.stepper->stop_reason(); })
+      .def_property_readonly("state_signals", [](const PySimulation& s) { return signals(s.stepper->vehicle().states()); })
+      .def_property_readonly("input_signals", [](const PySimulation& s) { return signals(s.stepper->vehicle().inputs()); })
+      .def_property_readonly("output_signals", [](const PySimulation& s) { return signals(s.stepper->vehicle().outputs()); })
+      .def_property_readonly("steps", [](const PySimulation& s) { return s.stepper->stats().steps; })
+      .def(
+          "reset",
+          [](PySimulation& s, const py::object& x0, const py::object& u0, const py::object& t0) {
+            const Vec x = x0.is_none() ? s.x0 : x0.cast<Vec>();
+            const Vec u = u0.is_none() ? s.u0 : u0.cast<Vec>();
+            s.stepper->reset(t0.is_none() ? s.t0 : t0.cast<double>(), x, u);
+          },
+          py::arg("x0") = py::none(), py::arg("u0") = py::none(), py::arg("t0") = py::none())
+      .def("set_inputs", [](PySimulation& s, const py::object& u) { s.stepper->set_inputs(inputs_from(*s.stepper, u)); })
+      .def(
+          "advance_to",
+          [](PySimulation& s, double t1) {
+            py::gil_scoped_release nogil;
+            return s.stepper->advance_to(t1);
+          },
+          py::arg("t"));
+
+  m.def(
+      "simulation_from_scenario",
+      [](const std::filesystem::path& file, const py::object& overrides, bool controllers) {
+        const Overrides ov = read_overrides(overrides);
+        py::gil_scoped_release nogil;
+        return std::make_shared<PySimulation>(sim_from_scenario(file, ov, controllers));
+      },
+      py::arg("file"), py::arg("overrides") = py::none(), py::arg("controllers") = true);
+  m.def(
+      "simulation_from_vehicle",
+      [](const PyVehicle& v, const py::object& x0, const py::object& u0, const py::object& initial,
+         const py::object& environment, const py::object& integrator, double t0) {
+        return std::make_shared<PySimulation>(sim_from_vehicle(v, x0, u0, initial, environment, integrator, t0));
+      },
+      py::arg("vehicle"), py::arg("x0") = py::none(), py::arg("u0") = py::none(), py::arg("initial") = py::none(),
+      py::arg("environment") = py::none(), py::arg("integrator") = py::none(), py::arg("t0") = 0.0);
+
+  py::class_<PyBatch, std::shared_ptr<PyBatch>>(m, "Batch")
+      .def(py::init([](std::vector<std::shared_ptr<PySimulation>> sims, int threads) {
+             if (sims.empty()) throw InputError("BatchSimulation: expected at least one simulation");
+             for (const auto& s : sims) {
+               const Vehicle& a = sims[0]->stepper->vehicle();
+               const Vehicle& v = s->stepper->vehicle();
+               if (v.states().size() != a.states().size() || v.inputs().size() != a.inputs().size() ||
+                   v.outputs().size() != a.outputs().size())
+                 throw InputError("BatchSimulation: every simulation needs the same number of states, inputs and outputs ('" +
+                                  v.name() + "' differs from '" + a.name() + "')");
+             }
+             auto b = std::make_shared<PyBatch>();
+             b->sims = std::move(sims);
+             const unsigned nt = thread_count(threads, b->sims.size());
+             b->pool = std::make_unique<ThreadPool>(nt - 1);  // the calling thread works too
+             return b;
+           }),
+           py::arg("sims"), py::arg("threads") = 0)
+      .def_property_readonly("threads", [](const PyBatch& b) { return b.pool->size() + 1; })
+      .def("__len__", [](const PyBatch& b) { return b.sims.size(); })
+      .def_readonly("simulations", &PyBatch::sims)
+      .def(
+          "step",
+          [](PyBatch& b, const py::object& inputs, double dt) {
+            const std::size_t n = b.sims.size();
+            std::vector<Vec> u;
+            if (!inputs.is_none()) {
+              const auto a = inputs.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+              const std::size_t nu = b.sims[0]->stepper->inputs().size();
+              if (a.ndim() != 2 || static_cast<std::size_t>(a.shape(0)) != n || static_cast<std::size_t>(a.shape(1)) != nu)
+                throw InputError("BatchSimulation.step: inputs: expected an array of shape (" + std::to_string(n) + ", " +
+                                 std::to_string(nu) + ")");
+              const auto r = a.unchecked<2>();
+              for (std::size_t i = 0; i < n; ++i) {
+                Vec ui(static_cast<Eigen::Index>(nu));
+                for (std::size_t j = 0; j < nu; ++j) ui[static_cast<Eigen::Index>(j)] = r(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j));
+                u.push_back(std::move(ui));
+              }
+            }
+            if (!(dt >= 0)) throw InputError("BatchSimulation.step: dt: expected a time step >= 0 s");
+            std::vector<char> running(n);
+            batch_for(b, [&](std::size_t i) {
+              Stepper& st = *b.sims[i]->stepper;
+              if (!u.empty()) st.set_inputs(u[i]);
+              running[i] = st.advance_to(st.t() + dt);
+            });
+            py::array_t<bool> out(static_cast<py::ssize_t>(n));
+            for (std::size_t i = 0; i < n; ++i) out.mutable_at(static_cast<py::ssize_t>(i)) = running[i] != 0;
+            return out;
+          },
+          py::arg("inputs"), py::arg("dt"))
+      .def("reset",
+           [](PyBatch& b) {
+             batch_for(b, [&](std::size_t i) {
+               PySimulation& s = *b.sims[i];
+               s.stepper->reset(s.t0, s.x0, s.u0);
+             });
+           })
+      .def_property_readonly("t",
+                             [](const PyBatch& b) {
+                               py::array_t<double> a(static_cast<py::ssize_t>(b.sims.size()));
+                               for (std::size_t i = 0; i < b.sims.size(); ++i) a.mutable_at(static_cast<py::ssize_t>(i)) = b.sims[i]->stepper->t();
+                               return a;
+                             })
+      .def_property_readonly("states",
+                             [](const PyBatch& b) {
+                               return stack(b, b.sims[0]->stepper->state().size(), [](const Stepper& s) -> const Vec& { return s.state(); });
+                             })
+      .def_property_readonly("outputs", [](PyBatch& b) {
+        std::vector<Vec> ys(b.sims.size());
+        batch_for(b, [&](std::size_t i) { ys[i] = b.sims[i]->stepper->outputs(); });
+        std::size_t k = 0;
+        return stack(b, ys[0].size(), [&](const Stepper&) -> const Vec& { return ys[k++]; });
+      });
+}
+
+}  // namespace fdyn::py_binding
