@@ -1,6 +1,6 @@
-// Hardening, second pass: output integrity, no crash or runaway on any command-line value,
+// Hardening: output integrity, no crash or runaway on any command-line value,
 // signals honoured by every long command, and input checks/messages (docs/testing.md lists each
-// class with its test here). Each case would have gone wrong before: see the class table.
+// class with its test here).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -407,6 +407,22 @@ TEST(InputChecks, MessagesNameTheRightPlace) {
 
 TEST(InputChecks, MalformedStreamsEndWithAnError) {
   // yaml-cpp's LoadAll never returns on these (found by fuzzing); the reader must end with an InputError.
-  for (const std::string text : {std::string(",]"), std::string(",\xd4"), std::string("\0\0\0,\xec\x06v2}ad \n[[[[[[", 17)})
+  for (const std::string& text : {std::string(",]"), std::string(",\xd4"), std::string("\0\0\0,\xec\x06v2}ad \n[[[[[[", 17)})
     EXPECT_THROW(ConfigNode::parse_string(text, "stream"), InputError);
+}
+
+TEST(InputChecks, SecondDocumentAndTrailingTextAreToldApart) {
+  auto message = [](const std::string& text) {
+    try {
+      ConfigNode::parse_string(text, "f.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string doc = message("a: 1\n---\nb: 2\n");
+  EXPECT_TRUE(has(doc, "f.yaml:2: a second YAML document")) << doc;
+  const std::string junk = message(",]");
+  EXPECT_TRUE(has(junk, "not valid YAML/JSON")) << junk;
+  EXPECT_FALSE(has(junk, "second YAML document")) << junk;
 }

@@ -124,9 +124,17 @@ YAML::Node parse_one_document(const std::string& text, const std::string& origin
   } catch (const YAML::Exception& e) {
     throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML/JSON: " + e.msg);
   }
-  if (counter.documents > 1)
-    throw InputError(origin + ":" + std::to_string(counter.second.line + 1) +
-                     ": a second YAML document ('---'); expected exactly one document per file");
+  if (counter.documents > 1) {
+    // An explicit second document starts with '---' (or follows '...'); anything else is text the
+    // parser could not fit into the first document.
+    std::size_t p = counter.second.pos >= 0 ? static_cast<std::size_t>(counter.second.pos) : text.size();
+    while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\n' || text[p] == '\r')) ++p;
+    const bool marker = text.compare(p, 3, "---") == 0 || text.compare(p, 3, "...") == 0;
+    const std::string at = origin + ":" + std::to_string(counter.second.line + 1);
+    if (marker) throw InputError(at + ": a second YAML document ('---'); expected exactly one document per file");
+    throw InputError(at + ":" + std::to_string(counter.second.column + 1) +
+                     ": not valid YAML/JSON: unexpected text after the end of the document");
+  }
   check_duplicate_keys(root, origin);
   return root;
 }
