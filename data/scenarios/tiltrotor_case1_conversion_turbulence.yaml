@@ -3,7 +3,7 @@
 # Paper 000, flight case 1: level flight at 220 km/h, conversion helicopter -> airplane
 # (nacelles 90 -> 0 deg at the vehicle's 1 deg/s, ~90 s), cruise in airplane mode, and the
 # conversion back airplane -> helicopter, height 100 m held by the autopilot throughout.
-# Initial state: helicopter-mode level trim at 220 km/h (autopilot_design trim: theta ~ -0.74 deg).
+# Initial state: helicopter-mode level trim at 220 km/h (`initial: {trim:}`: the vehicle file's individual-blade rotors, settled).
 name: tiltrotor_case1_conversion_turbulence
 description: "Paper 000 case 1: conversion helicopter -> airplane -> helicopter in level flight at 220 km/h, in light Dryden turbulence"
 vehicle: ../vehicles/tiltrotor_paper000.yaml
@@ -12,9 +12,9 @@ output_rate: 10
 integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
 initial:
   position_g: [0, 100, 0]
-  airspeed: 220 km/h
-  alpha: -0.74 deg
-  attitude: {theta: -0.74, psi: 0, gamma: 0}
+  # 220 km/h is beyond the elevator-at-0 trim (it needs 10.3 deg of the 10 deg cyclic): the trim holds
+  # 1 deg of elevator (eq. 34 acts in every mode; the cyclic then trims at 8.9 deg, 157 kW).
+  trim: {speed: 220 km/h, nacelle: 90 deg, height: 100 m, elevator: 1 deg}
 disturbances:
   turbulence: {severity: light, seed: 7}
 controller: ../controllers/tiltrotor_autopilot.yaml

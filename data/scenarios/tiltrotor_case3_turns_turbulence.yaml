@@ -2,7 +2,7 @@
 # the same commands, the metrics without limits (README.md compares them with the still-air run).
 # Paper 000, flight case 3: steady left turns in helicopter mode at 100 m and 130 km/h with
 # 8, 12 and 15 deg of bank (each held 50 s; steady windows start 15 s after each bank change).
-# Initial state: level trim at 130 km/h, delta = 90 deg (autopilot_design trim: theta ~ -0.95 deg).
+# Initial state: helicopter-mode level trim at 130 km/h.
 name: tiltrotor_case3_turns_turbulence
 description: "Paper 000 case 3: left turns, helicopter mode, 100 m, 130 km/h, bank 8/12/15 deg, in light Dryden turbulence"
 vehicle: ../vehicles/tiltrotor_paper000.yaml
@@ -11,9 +11,7 @@ output_rate: 20
 integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
 initial:
   position_g: [0, 100, 0]
-  airspeed: 130 km/h
-  alpha: -0.95 deg
-  attitude: {theta: -0.95, psi: 0, gamma: 0}
+  trim: {speed: 130 km/h, nacelle: 90 deg, height: 100 m}
 disturbances:
   turbulence: {severity: light, seed: 7}
 controller: ../controllers/tiltrotor_autopilot.yaml

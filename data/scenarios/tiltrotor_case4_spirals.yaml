@@ -1,7 +1,6 @@
 # Paper 000, flight case 4: a left climbing and a right descending spiral in helicopter mode,
 # 10 deg bank, 180 km/h (climb / descent rate 3 m/s, chosen: the paper does not state it).
-# Initial state: helicopter-mode level flight at 180 km/h, theta ~ -1.1 deg (interpolated
-# between the 40 and 60 m/s trims: trim_tiltrotor does not converge at 48-52 m/s).
+# Initial state: helicopter-mode level trim at 180 km/h.
 name: tiltrotor_case4_spirals
 description: "Paper 000 case 4: left climbing and right descending spirals, helicopter mode, 10 deg bank, 180 km/h"
 vehicle: ../vehicles/tiltrotor_paper000.yaml
@@ -10,9 +9,7 @@ output_rate: 10
 integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
 initial:
   position_g: [0, 200, 0]
-  airspeed: 180 km/h
-  alpha: -1.1 deg
-  attitude: {theta: -1.1, psi: 0, gamma: 0}
+  trim: {speed: 180 km/h, nacelle: 90 deg, height: 200 m}
 controller: ../controllers/tiltrotor_autopilot.yaml
 commands:
   speed: 180 km/h

@@ -2,7 +2,7 @@
 # the same commands, the metrics without limits (README.md compares them with the still-air run).
 # Paper 000, flight case 5: hover, then climb at low forward speed (helicopter mode).
 # Hover with position hold at 30 m for 30 s, then 8 m/s forward ground speed and 3 m/s climb.
-# Initial state: the hover trim (build/bench/autopilot_design trim: theta = -0.3 deg).
+# Initial state: the hover trim at 30 m.
 name: tiltrotor_case5_hover_climb_turbulence
 description: "Paper 000 case 5: hover with position hold, then climb at 3 m/s with 8 m/s forward speed, in light Dryden turbulence"
 vehicle: ../vehicles/tiltrotor_paper000.yaml
@@ -12,8 +12,7 @@ output_rate: 20
 integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
 initial:
   position_g: [0, 30, 0]
-  velocity_g: [0, 0, 0]
-  attitude: {theta: -0.3, psi: 0, gamma: 0}
+  trim: {speed: 0 m/s, nacelle: 90 deg, height: 30 m}
 disturbances:
   turbulence: {severity: light, seed: 7, airspeed: 10 m/s}
 controller: ../controllers/tiltrotor_autopilot.yaml

@@ -38,7 +38,7 @@ const char* const kGainNames[ap::kGainCount] = {
     "position_to_velocity", "fwd_velocity_to_theta", "fwd_velocity_int_to_theta", "lat_velocity_to_gamma",
     "lat_velocity_int_to_gamma",
     "heading_to_bank", "cross_track_to_course",
-    "helicopter_weight"};
+    "helicopter_weight", "cyclic_overflow_to_elevator"};
 
 // Controller state z layout.
 enum Z : int {  // NOLINT
@@ -54,6 +54,7 @@ enum Z : int {  // NOLINT
   // diagnostics for the outputs
   zThetaCmdOut, zGammaCmdOut, zXtrack, zChiPrev, zChiRate, zHoverErr, zHerr, zVerr, zBankErr, zMode, zSat,
   zTurnKin, zTurnRadius, zTurnRadiusKin, zVground, zGammaMeas, zChiValid, zSatTime, zVelErr, zRateRatio, zRadiusRatio, zLegStart, zXtrackSteady,
+  zVfwdCmd, zClimbCmd,  // shaped (rate-limited) forward ground-speed and climb-rate commands
   zCount
 };
 
@@ -126,7 +127,9 @@ void autopilot_law(const AutopilotParams& p, const AutopilotRefs& r, const doubl
     xi_dot[ap::kIntSpeed] = 0.0;
     xi_dot[ap::kIntFwd] = e_f;
     xi_dot[ap::kIntLat] = e_r;
-    theta_v = -(g(ap::kVfTheta) * e_f + g(ap::kIVfTheta) * xi[ap::kIntFwd]);
+    // The commanded acceleration's attitude, -atan(a/g), as feed-forward: the integral then
+    // does not wind up while the shaped command ramps (no overshoot at the end of the ramp).
+    theta_v = -(g(ap::kVfTheta) * e_f + g(ap::kIVfTheta) * xi[ap::kIntFwd]) - std::atan(r.a_fwd / p.gravity);
     gamma_v = g(ap::kVrGam) * e_r + g(ap::kIVrGam) * xi[ap::kIntLat];
   } else {
     const double e_V = r.V - V;
@@ -153,6 +156,12 @@ void autopilot_law(const AutopilotParams& p, const AutopilotRefs& r, const doubl
   xi_dot[ap::kIntPitch] = e_th;
   u[tr::kLongCyclic] = lc0 + g(ap::kThetaCyc) * e_th + g(ap::kQCyc) * wz + g(ap::kIThetaCyc) * xi[ap::kIntPitch];
   u[tr::kElevator] = el0 + g(ap::kThetaElev) * e_th + g(ap::kQElev) * wz + g(ap::kIThetaElev) * xi[ap::kIntPitch];
+  // Daisy chain: the part of the cyclic command beyond its usable range (range - margin) is
+  // flown by the elevator (deg of elevator per deg of cyclic: the two controls' pitch-moment ratio).
+  const auto& cr = p.actuator[tr::kLongCyclic];
+  const double lc_ok = std::clamp(u[tr::kLongCyclic], cr.min + p.cyclic_margin, cr.max - p.cyclic_margin);
+  u[tr::kElevator] += g(ap::kCycOverflowElev) * (u[tr::kLongCyclic] - lc_ok);
+  u[tr::kLongCyclic] = lc_ok;
 
   // Roll, eqs. 35-36.
   double gamma_cmd = r.gamma;
@@ -261,13 +270,17 @@ AutopilotParams read_autopilot_params(const ConfigNode& n, const TiltrotorVehicl
   p.trim_elevator = read_table2d(T["elevator"], Dim::angle, Dim::velocity, Dim::angle);
   const ConfigNode L = n["limits"];
   L.expect_keys({"bank_max", "climb_rate_max", "pitch_cmd_range", "hover_speed_max", "low_speed", "speed_rate",
-                 "integrators", "route_switch_bank", "route_settle_time"});
+                 "integrators", "route_switch_bank", "route_settle_time", "velocity_rate", "climb_rate_rate",
+                 "cyclic_margin"});
   p.bank_max = L["bank_max"].in_range(0.0, deg2rad(60.0), Dim::angle);
   p.climb_rate_max = L["climb_rate_max"].positive(Dim::velocity);
   p.pitch_cmd_range = L["pitch_cmd_range"].in_range(0.0, deg2rad(45.0), Dim::angle);
   p.hover_speed_max = L["hover_speed_max"].positive(Dim::velocity);
   p.low_speed = L["low_speed"].non_negative(Dim::velocity);
   p.speed_rate = L["speed_rate"].positive(Dim::acceleration);
+  if (auto v = L.get("velocity_rate")) p.velocity_rate = v->positive(Dim::acceleration);
+  if (auto v = L.get("cyclic_margin")) p.cyclic_margin = v->in_range(0.0, deg2rad(5.0), Dim::angle);
+  if (auto v = L.get("climb_rate_rate")) p.climb_rate_rate = v->positive(Dim::acceleration);
   p.route_switch_bank = L["route_switch_bank"].in_range(deg2rad(1.0), deg2rad(60.0), Dim::angle);
   p.route_settle_time = L["route_settle_time"].non_negative(Dim::time);
   const auto il = L["integrators"].numbers(Dim::none, ap::kIntCount);
@@ -407,7 +420,7 @@ void TiltrotorAutopilot::update(double t, const Vec& x, const Vec& y, Vec& z, Ve
   auto apply_common = [&](const std::optional<double>& speed, const std::optional<double>& height,
                           const std::optional<double>& nacelle) {
     if (speed) z(zVtarget) = *speed;
-    if (height) { z(zHtarget) = *height; z(zClimbSet) = 0; }
+    if (height) { z(zHtarget) = *height; z(zClimbSet) = 0; z(zClimbCmd) = 0; }
     if (nacelle) z(zNacelle) = *nacelle;
   };
   while (z(zNextSeg) < static_cast<double>(c_.segments.size()) &&
@@ -422,7 +435,7 @@ void TiltrotorAutopilot::update(double t, const Vec& x, const Vec& y, Vec& z, Ve
     if (s.heading_hold) { z(zLateral) = ap::kLatHeading; z(zPsiCmd) = wrap_pi(psi_meas); z(zHeadingYaw) = 0; }
     if (s.hover) {
       if (*s.hover) {
-        z(zLateral) = ap::kLatHover; z(zVelMode) = 1; z(zHeadingYaw) = 1; z(zVfwd) = 0;
+        z(zLateral) = ap::kLatHover; z(zVelMode) = 1; z(zHeadingYaw) = 1; z(zVfwd) = 0; z(zVfwdCmd) = 0;
         z(zHoldN) = m[ap::kXn]; z(zHoldE) = m[ap::kZe]; z(zPsiCmd) = wrap_pi(psi_meas);
         z(static_cast<int>(zInt) + ap::kIntFwd) = 0; z(static_cast<int>(zInt) + ap::kIntLat) = 0;
       } else {
@@ -430,6 +443,8 @@ void TiltrotorAutopilot::update(double t, const Vec& x, const Vec& y, Vec& z, Ve
       }
     }
     if (s.v_fwd) {
+      if (z(zVelMode) == 0.0 || z(zLateral) == ap::kLatHover)  // the shaped command starts at the current forward speed
+        z(zVfwdCmd) = m[ap::kVn] * std::cos(psi_meas) - m[ap::kVe] * std::sin(psi_meas);
       z(zVfwd) = *s.v_fwd; z(zVelMode) = 1; z(zHeadingYaw) = 1;
       if (z(zLateral) == ap::kLatHover) z(zLateral) = ap::kLatHeading;
     }
@@ -439,11 +454,18 @@ void TiltrotorAutopilot::update(double t, const Vec& x, const Vec& y, Vec& z, Ve
       apply_common(w.speed, w.height, w.nacelle);
     }
   }
-  // Speed command rate limit, height command (climb-rate integration or target).
+  // Speed command rate limit, height command (climb-rate integration or target). The forward
+  // ground-speed and climb-rate commands are rate-limited (limits.velocity_rate, climb_rate_rate:
+  // a pilot's or guidance's acceleration, not a step); the height command integrates the shaped
+  // climb rate, so a climb ends with the climb rate ramping to zero.
   z(zVcmd) = rate_limit(z(zVtarget), z(zVcmd), p_.speed_rate, p_.speed_rate, T);
+  const double vfwd_prev = z(zVfwdCmd);
+  z(zVfwdCmd) = rate_limit(z(zVfwd), z(zVfwdCmd), p_.velocity_rate, p_.velocity_rate, T);
+  z(zClimbCmd) = rate_limit(z(zClimbSet) != 0.0 ? z(zClimb) : 0.0, z(zClimbCmd), p_.climb_rate_rate,
+                            p_.climb_rate_rate, T);
   double Vy_ff = 0.0;
-  if (z(zClimbSet) != 0.0) {
-    Vy_ff = z(zClimb);
+  if (z(zClimbSet) != 0.0 || z(zClimbCmd) != 0.0) {
+    Vy_ff = z(zClimbCmd);
     z(zHcmd) += Vy_ff * T;
     z(zHtarget) = z(zHcmd);
   } else {
@@ -458,7 +480,8 @@ void TiltrotorAutopilot::update(double t, const Vec& x, const Vec& y, Vec& z, Ve
   r.heading_yaw = z(zHeadingYaw) != 0.0;
   r.lateral = static_cast<int>(z(zLateral));
   r.psi = z(zPsiCmd);
-  r.v_fwd = z(zVfwd);
+  r.v_fwd = z(zVfwdCmd);
+  r.a_fwd = z(zVelMode) != 0.0 ? (z(zVfwdCmd) - vfwd_prev) / T : 0.0;
 
   // Course, course rate (for the route and the turn metrics).
   const double vg = std::hypot(m[ap::kVn], m[ap::kVe]);

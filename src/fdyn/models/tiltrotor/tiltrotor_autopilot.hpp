@@ -15,6 +15,7 @@
 //! Gains, trim feed-forward tables and limits: data/controllers/tiltrotor_autopilot.yaml.
 //! Commands (what to fly): the scenario's `commands:` block, see read_autopilot_commands().
 #include <array>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,6 +49,7 @@ enum Gain : int {
   kPosToVel, kVfTheta, kIVfTheta, kVrGam, kIVrGam,      // hover / low-speed velocity hold
   kPsiToGam, kXtrack,                                   // heading -> bank, cross-track -> course
   kHeliWeight,                                          // allocation: 1 helicopter, 0 airplane
+  kCycOverflowElev,                                     // cyclic beyond its usable range -> elevator
   kGainCount
 };
 const char* gain_name(int g);
@@ -70,6 +72,11 @@ struct AutopilotParams {
   double hover_speed_max = 0.0;         //!< [m/s] velocity commands of the position hold
   double low_speed = 0.0;               //!< [m/s] below: velocity mode (hover / low-speed)
   double speed_rate = 0.0;              //!< [m/s^2] rate limit on the commanded airspeed
+  double cyclic_margin = 0.0;           //!< [rad] long cyclic kept this far inside its range; the excess goes to the elevator
+  //! [m/s^2] rate limits on the commanded forward ground speed (velocity mode) and climb rate;
+  //! infinite (a step) when the file omits them
+  double velocity_rate = std::numeric_limits<double>::infinity();
+  double climb_rate_rate = std::numeric_limits<double>::infinity();
   double integrator_limit[ap::kIntCount] = {};  //!< |xi| bounds (anti-windup)
   double route_switch_bank = 0.0;       //!< [rad] bank used for the waypoint turn anticipation
   double route_settle_time = 0.0;       //!< [s] after a leg starts, before its cross-track is reported
@@ -81,6 +88,7 @@ struct AutopilotRefs {
   double H = 0.0, Vy_ff = 0.0;          //!< height command and climb-rate feed-forward
   double V = 0.0;                       //!< airspeed command
   double v_fwd = 0.0, v_lat = 0.0;      //!< ground-velocity commands (velocity mode), heading frame
+  double a_fwd = 0.0;                   //!< [m/s^2] rate of the shaped v_fwd command (pitch feed-forward -a/g)
   bool velocity_mode = false;           //!< hover / low speed
   int lateral = ap::kLatHeading;
   double gamma = 0.0;                   //!< bank command (bank mode)

@@ -98,6 +98,14 @@ TiltrotorTrimResult trim_average(const TiltrotorVehicle& v, const Environment& e
   const Vec x0 = v.initial_state(ic, env);
   Vec u0 = v.default_input();
   u0(tr::kNacelleCmd) = s.delta;
+  if (s.elevator != 0.0) {
+    if (!heli)
+      throw InputError("trim: a fixed elevator only on the helicopter side (here the elevator is an unknown: nacelle " +
+                       std::to_string(rad2deg(s.delta)) + " deg)");
+    const auto& rg = p.input_range[tr::kElevator];
+    if (s.elevator < rg[0] || s.elevator > rg[1]) throw InputError("trim: the fixed elevator is outside its range");
+    u0(tr::kElevator) = s.elevator;
+  }
   const double g = env.gravity.at(s.height);
   const double omega_ref = p.speed_schedule(s.delta);
   const double q_scale = std::max(1.0, std::abs(x0(tr::kEngineTorque)));
@@ -423,7 +431,7 @@ TiltrotorTrimResult trim_tiltrotor(const TiltrotorVehicle& v, const Environment&
 }
 
 TiltrotorTrimSpec read_trim_spec(const ConfigNode& n, double default_height) {
-  n.expect_keys({"speed", "nacelle", "height", "climb_rate", "bank", "heading", "sideslip"});
+  n.expect_keys({"speed", "nacelle", "height", "climb_rate", "bank", "heading", "sideslip", "elevator"});
   TiltrotorTrimSpec s;
   s.airspeed = n.has("speed") ? n["speed"].in_range(0.0, 200.0, Dim::velocity) : 0.0;
   s.delta = n.has("nacelle") ? n["nacelle"].in_range(0.0, deg2rad(100.0), Dim::angle) : 0.5 * kPi;
@@ -436,6 +444,7 @@ TiltrotorTrimSpec read_trim_spec(const ConfigNode& n, double default_height) {
   s.heading = n.has("heading") ? n["heading"].in_range(-2 * kPi, 2 * kPi, Dim::angle) : 0.0;
   s.sideslip = n.has("sideslip") ? n["sideslip"].in_range(-deg2rad(30.0), deg2rad(30.0), Dim::angle) : 0.0;
   if (s.sideslip != 0.0 && s.turn_bank != 0.0) n["sideslip"].fail("no sideslip in a coordinated turn (bank given)");
+  s.elevator = n.has("elevator") ? n["elevator"].in_range(-deg2rad(30.0), deg2rad(30.0), Dim::angle) : 0.0;
   return s;
 }
 

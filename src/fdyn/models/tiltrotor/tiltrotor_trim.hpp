@@ -47,6 +47,10 @@ struct TiltrotorTrimSpec {
   double heading = 0.0;      //!< [rad] psi (GOST: positive nose left)
   double north = 0.0, east = 0.0;  //!< [m] position x_g, z_g
   double sideslip = 0.0;     //!< [rad] (0: symmetric flight); not with a turn
+  //! [rad] elevator held fixed in a helicopter-side trim (where the cyclic trims pitch): a trim
+  //! with part of the pitch moment on the elevator, as the autopilot flies at high speed
+  //! (eq. 34 acts in every mode). Airplane side: the elevator is an unknown, this must be 0.
+  double elevator = 0.0;
   double turn_bank = 0.0;    //!< [rad] coordinated turn bank (0: straight flight)
   int max_iterations = 80;
   double tolerance = 1e-8;   //!< on the scaled residual norm
@@ -106,6 +110,7 @@ LoadForm load_form_of(const TiltrotorVehicle& v);
 //! Reads a trim condition mapping (scenario `initial: {trim: {...}}` and the command line):
 //!   speed: 220 km/h   nacelle: 0 (deg)   height: 100 (m)   climb_rate: 0 (m/s)
 //!   bank: 0 (deg, coordinated turn)   heading: 0 (deg)   sideslip: 0 (deg)
+//!   elevator: 0 (deg, held fixed; helicopter side only)
 TiltrotorTrimSpec read_trim_spec(const ConfigNode& n, double default_height);
 
 nlohmann::json to_json(const TiltrotorVehicle& v, const TiltrotorTrimResult& r);

@@ -54,7 +54,7 @@ std::string trim_table(const TiltrotorVehicle& v, const TiltrotorTrimResult& r) 
 }  // namespace
 
 std::vector<std::string> TiltrotorTrim::condition_keys() const {
-  return {"speed", "nacelle", "height", "climb_rate", "bank", "heading", "sideslip"};
+  return {"speed", "nacelle", "height", "climb_rate", "bank", "heading", "sideslip", "elevator"};
 }
 
 LinearizationChart TiltrotorTrim::chart(const Vehicle& v) const {
