@@ -7,16 +7,24 @@
 //!           2 % of g tan(gamma)/V (heading rate from the unwrapped yaw angle; gamma, V measured);
 //!   case 4: spirals: bank within +-0.5 deg, height within +-3 m of the climb/descent ramp;
 //!   case 5: hover position within +-0.5 m of the initial point.
+//! Steady segments of every case are checked against the trim (independent of the autopilot):
+//! mean power over the segment within 10 % of the power of trim_tiltrotor at the commanded speed,
+//! nacelle angle, bank and climb rate (revolution-average rotors, the trim's form; `fdyn trim`
+//! solves the same); case 5's peak power within 15 % of its steady-climb power.
 //! Runtime (one core, individual-blade rotors): about 35 s for all five.
 #include "fdyn/build_info.hpp"
 #include "fdyn/test_paths.hpp"
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <mutex>
 
+#include "fdyn/models/tiltrotor/tiltrotor_trim.hpp"
 #include "fdyn/sim/scenario.hpp"
+#include "../support/tiltrotor_fixture.hpp"
 #include "../support/test_util.hpp"
 #include "fdyn/models/registry.hpp"
 
@@ -71,6 +79,46 @@ double value_at(const History& h, const std::string& col, double time) {
   return v[i];
 }
 
+double mean_over(const History& h, const std::string& col, double from, double to) {
+  const auto t = h.column("t"), v = h.column(col);
+  double s = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= from && t[i] <= to) s += v[i], ++n;
+  return n ? s / n : std::nan("");
+}
+
+//! A steady segment [from, to] of a case and the flight condition it was commanded to fly.
+struct Steady {
+  double from, to;          //!< [s]
+  double V;                 //!< [m/s] airspeed
+  double delta_deg;         //!< nacelle angle
+  double bank_deg = 0.0;    //!< coordinated-turn bank (GOST sign; the trim's sign is the same)
+  double climb = 0.0;       //!< [m/s]
+  bool flown_elevator = false;  //!< trim with the segment's mean elevator held (helicopter mode
+                                //!< beyond the elevator-at-0 trim, 220 km/h)
+};
+
+//! Mean power over the segment within `tol` of the trim's power at the segment's condition
+//! (height: the segment's mean height). Returns the ratio flown / trim.
+double expect_power_near_trim(const CaseRun& c, const Steady& s, double tol = 0.10) {
+  SCOPED_TRACE("steady segment " + std::to_string(s.from) + "-" + std::to_string(s.to) + " s");
+  TiltrotorTrimSpec spec;
+  spec.airspeed = s.V;
+  spec.delta = deg2rad(s.delta_deg);
+  spec.height = mean_over(c.h, "y_g", s.from, s.to);
+  spec.turn_bank = deg2rad(s.bank_deg);
+  spec.climb_rate = s.climb;
+  if (s.flown_elevator) spec.elevator = deg2rad(mean_over(c.h, "elevator", s.from, s.to));
+  const auto r = trim_tiltrotor(test::tiltrotor_averaged(), Environment{}, spec);
+  EXPECT_TRUE(r.within_limits) << r.message;
+  const double p_trim = r.power_required / 1e3, p_flown = mean_over(c.h, "power_total", s.from, s.to);
+  EXPECT_NEAR(p_flown / p_trim, 1.0, tol) << "flown " << p_flown << " kW, trim " << p_trim << " kW";
+  std::printf("[ steady   ] %.0f-%.0f s: flown %.1f kW, trim %.1f kW (ratio %.3f)\n", s.from, s.to, p_flown, p_trim,
+              p_flown / p_trim);
+  return p_flown / p_trim;
+}
+
 TEST(AutopilotCase5, HoverHoldsPositionThenClimbs) {
   const CaseRun& c = run_case("tiltrotor_case5_hover_climb.yaml");
   expect_all_metrics_pass(c);
@@ -84,6 +132,13 @@ TEST(AutopilotCase5, HoverHoldsPositionThenClimbs) {
   // Climb at 3 m/s from 30 s to 60 s: 90 m gained (within 3 m), forward speed ~ 8 m/s.
   EXPECT_NEAR(value_at(c.h, "y_g", 65.0) - 30.0, 90.0, 3.0);
   EXPECT_NEAR((value_at(c.h, "x_g", 60.0) - value_at(c.h, "x_g", 45.0)) / 15.0, 8.0, 0.5);
+  // Steady hover and steady climb (8 m/s forward, 3 m/s up) against their trims.
+  expect_power_near_trim(c, {10.0, 30.0, 0.0, 90.0});
+  expect_power_near_trim(c, {45.0, 60.0, std::hypot(8.0, 3.0), 90.0, 0.0, 3.0});
+  // The shaped step: peak power within 15 % of the steady-climb power.
+  const auto p = c.h.column("power_total");
+  const double peak = *std::max_element(p.begin(), p.end());
+  EXPECT_LT(peak, 1.15 * mean_over(c.h, "power_total", 45.0, 60.0));
 }
 
 TEST(AutopilotCase3, SteadyLeftTurnsAtCommandedBank) {
@@ -114,7 +169,9 @@ TEST(AutopilotCase3, SteadyLeftTurnsAtCommandedBank) {
     EXPECT_NEAR(rate / kin, 1.0, 0.02);
     // ... and with the commanded bank (the bank error adds up to 0.5/8 = 6 %).
     EXPECT_NEAR(rate / (kG * std::tan(deg2rad(-w.bank_deg)) / (130.0 / 3.6)), 1.0, 0.06);
+    expect_power_near_trim(c, {w.from, w.to, 130.0 / 3.6, 90.0, w.bank_deg});
   }
+  expect_power_near_trim(c, {3.0, 10.0, 130.0 / 3.6, 90.0});  // level, before the first turn
 }
 
 TEST(AutopilotCase1, ConversionsHoldHeight) {
@@ -131,6 +188,10 @@ TEST(AutopilotCase1, ConversionsHoldHeight) {
   EXPECT_NEAR(t_air - 10.0, 89.0, 3.0);
   EXPECT_NEAR(t_heli - 170.0, 89.0, 3.0);
   EXPECT_LT(max_abs_dev(c.h, "V", 220.0 / 3.6, 0.0, 280.0), 5.0);
+  // Steady: helicopter mode before and after (the flown elevator held), airplane-mode cruise.
+  expect_power_near_trim(c, {3.0, 10.0, 220.0 / 3.6, 90.0, 0.0, 0.0, true});
+  expect_power_near_trim(c, {130.0, 170.0, 220.0 / 3.6, 0.0});
+  expect_power_near_trim(c, {265.0, 280.0, 220.0 / 3.6, 90.0, 0.0, 0.0, true});
 }
 
 TEST(AutopilotCase4, ClimbingAndDescendingSpirals) {
@@ -138,12 +199,19 @@ TEST(AutopilotCase4, ClimbingAndDescendingSpirals) {
   expect_all_metrics_pass(c);
   EXPECT_LT(max_abs_dev(c.h, "gamma", -10.0, 25.0, 99.0), 0.5);
   EXPECT_LT(max_abs_dev(c.h, "gamma", 10.0, 125.0, 199.0), 0.5);
-  // Height follows the 3 m/s ramp: 200 + 3 (t - 10) while climbing.
+  // Height follows the 3 m/s ramp, the climb rate shaped at the file's climb_rate_rate a (from 0
+  // to 3 m/s in 3/a s): 200 + 3 (t - 10) - 3^2 / (2 a) once the climb rate is reached.
+  const double a = ConfigNode::load_file(std::filesystem::path(FDYN_SOURCE_DIR) / "data/controllers/tiltrotor_autopilot.yaml")
+                       ["limits"]["climb_rate_rate"].positive(Dim::acceleration);
+  ASSERT_LT(3.0 / a, 15.0);
   const auto t = c.h.column("t"), y = c.h.column("y_g");
   double e = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= 25.0 && t[i] <= 99.0) e = std::max(e, std::abs(y[i] - (200.0 + 3.0 * (t[i] - 10.0))));
+    if (t[i] >= 25.0 && t[i] <= 99.0) e = std::max(e, std::abs(y[i] - (200.0 + 3.0 * (t[i] - 10.0) - 4.5 / a)));
   EXPECT_LT(e, 3.0);
+  expect_power_near_trim(c, {3.0, 10.0, 50.0, 90.0});
+  expect_power_near_trim(c, {40.0, 99.0, 50.0, 90.0, -10.0, 3.0});
+  expect_power_near_trim(c, {140.0, 199.0, 50.0, 90.0, 10.0, -3.0});
 }
 
 TEST(AutopilotCase2, BoxRouteWithConversions) {
@@ -165,6 +233,10 @@ TEST(AutopilotCase2, BoxRouteWithConversions) {
   EXPECT_GT(checked, 1000);
   EXPECT_LT(worst, 15.0);
   EXPECT_LT(max_abs_dev(c.h, "y_g", 100.0, 0.0, 450.0), 10.0);
+  // Steady straight flight: airplane mode on leg 2 (after its turn has settled), helicopter mode
+  // on leg 4 (the flown elevator held, as in case 1).
+  expect_power_near_trim(c, {150.0, 185.0, 220.0 / 3.6, 0.0});
+  expect_power_near_trim(c, {390.0, 445.0, 220.0 / 3.6, 90.0, 0.0, 0.0, true});
 }
 
 TEST(AutopilotCases, FdynRunFliesCase5WithExitCode0) {
