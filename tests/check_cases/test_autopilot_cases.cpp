@@ -18,6 +18,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <cstdio>
 #include <map>
 #include <mutex>
@@ -40,6 +42,8 @@ struct CaseRun {
   std::string stop_reason;
 };
 
+void expect_docs_current(const std::string& file, const CaseRun& c);
+
 const CaseRun& run_case(const std::string& file) {
   static std::map<std::string, CaseRun> cache;
   static std::mutex mu;
@@ -52,7 +56,50 @@ const CaseRun& run_case(const std::string& file) {
   c.metrics = compute_metrics(s.metrics, r.history);
   c.stop_reason = r.stop_reason;
   c.h = std::move(r.history);
-  return cache.emplace(file, std::move(c)).first->second;
+  const CaseRun& out = cache.emplace(file, std::move(c)).first->second;
+  expect_docs_current(file, out);
+  return out;
+}
+
+//! The still-air column of the generated case-metrics table in docs/autopilot.md (between the
+//! CASE-METRICS markers; scripts/autopilot_case_tables.py) for one case: metric -> printed value.
+std::map<std::string, std::string> documented_metrics(const std::string& case_label) {
+  std::ifstream f(std::filesystem::path(FDYN_SOURCE_DIR) / "docs/autopilot.md");
+  const std::string text((std::istreambuf_iterator<char>(f)), {});
+  const auto a = text.find("<!-- CASE-METRICS -->"), b = text.find("<!-- /CASE-METRICS -->");
+  std::map<std::string, std::string> out;
+  if (a == std::string::npos || b == std::string::npos) return out;
+  std::istringstream in(text.substr(a, b - a));
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream ls(line);
+    for (std::string cell; std::getline(ls, cell, '|');) {
+      const auto i = cell.find_first_not_of(' '), j = cell.find_last_not_of(' ');
+      cells.push_back(i == std::string::npos ? "" : cell.substr(i, j - i + 1));
+    }
+    // "| case | metric | unit | still air | turbulence | limit |" -> cells[0] is empty
+    if (cells.size() >= 5 && cells[1] == case_label) out[cells[2]] = cells[4];
+  }
+  return out;
+}
+
+//! Staleness of the docs: every metric of this run is in the table and its printed still-air value
+//! agrees within 1 % + 0.01 (in the metric's unit; the table prints 4 significant digits). A model
+//! or controller change that moves a figure fails here until the table is regenerated.
+void expect_docs_current(const std::string& file, const CaseRun& c) {
+  std::string label = file.substr(0, file.find(".yaml"));
+  label = label.substr(label.find("case"));
+  const auto doc = documented_metrics(label);
+  ASSERT_FALSE(doc.empty()) << "docs/autopilot.md has no rows for " << label << " (run scripts/autopilot_case_tables.py)";
+  for (const auto& [name, m] : c.metrics.items()) {
+    const auto it = doc.find(name);
+    ASSERT_NE(it, doc.end()) << label << " " << name << " missing in docs/autopilot.md (run scripts/autopilot_case_tables.py)";
+    const double v = m["value"].get<double>(), d = std::stod(it->second);
+    EXPECT_NEAR(d, v, 0.01 + 0.01 * std::abs(v))
+        << label << " " << name << ": docs/autopilot.md says " << it->second << ", the run gives " << v
+        << " (run scripts/autopilot_case_tables.py)";
+  }
+  EXPECT_EQ(doc.size(), c.metrics.size()) << label << ": the docs list metrics the scenario no longer has";
 }
 
 void expect_all_metrics_pass(const CaseRun& c) {
