@@ -25,6 +25,8 @@ void add_condition_options(CLI::App* cmd, ConditionArgs& c) {
   cmd->add_option("--bank", c.bank, "steady coordinated turn at this bank [deg] (> 0 right turn); default 0");
   cmd->add_option("--heading", c.heading, "heading psi [deg] (GOST: positive nose left); default 0");
   cmd->add_option("--sideslip", c.sideslip, "sideslip [deg] (straight flight only); default 0");
+  cmd->add_option("--elevator", c.elevator,
+                  "tiltrotor on the helicopter side: elevator held at this angle [deg]; default 0");
 }
 
 ConfigNode condition_node(const ConditionArgs& c) {
@@ -34,7 +36,8 @@ ConfigNode condition_node(const ConditionArgs& c) {
                          {"climb_rate", c.climb_rate},
                          {"bank", c.bank},
                          {"heading", c.heading},
-                         {"sideslip", c.sideslip}},
+                         {"sideslip", c.sideslip},
+                         {"elevator", c.elevator}},
                         "command line");
 }
 
