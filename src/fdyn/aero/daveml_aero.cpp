@@ -7,16 +7,8 @@
 namespace fdyn {
 
 namespace {
-constexpr double kFt = 0.3048;
-// Factor from SI to a DAVE-ML unit string (AIAA S-119 unit names), or NaN if unknown.
-double si_to(const std::string& u) {
-  if (u == "ft_s" || u == "ft") return 1.0 / kFt;
-  if (u == "m_s" || u == "m" || u == "rad" || u == "rad_s" || u == "nd" || u.empty() || u == "m2") return 1.0;
-  if (u == "kt") return 3600.0 / 1852.0;
-  if (u == "deg" || u == "deg_s") return 180.0 / 3.14159265358979323846;
-  if (u == "ft2") return 1.0 / (kFt * kFt);
-  return std::nan("");
-}
+// Factor from SI to a DAVE-ML unit string, or NaN if unknown (io/daveml.hpp).
+double si_to(const std::string& u) { return daveml_unit_from_si(u); }
 }  // namespace
 
 DavemlAero::DavemlAero(const std::filesystem::path& file, const std::map<std::string, double>& overrides)

@@ -526,4 +526,21 @@ double DavemlModel::run_check(const CheckCase& c, std::string* worst) const {
   return w;
 }
 
+double daveml_unit_from_si(const std::string& u) {
+  constexpr double kFt = 0.3048, kSlug = 14.59390294, kLbf = 4.4482216152605;  // exact / NIST SP 811
+  if (u.empty() || u == "nd" || u == "frac" || u == "m" || u == "m2" || u == "m_s" || u == "rad" || u == "rad_s" ||
+      u == "kg" || u == "kgm2" || u == "N" || u == "Nm")
+    return 1.0;
+  if (u == "pct") return 100.0;
+  if (u == "ft" || u == "ft_s") return 1.0 / kFt;
+  if (u == "ft2") return 1.0 / (kFt * kFt);
+  if (u == "kt") return 3600.0 / 1852.0;
+  if (u == "deg" || u == "deg_s") return 180.0 / 3.14159265358979323846;
+  if (u == "slug") return 1.0 / kSlug;
+  if (u == "slugft2") return 1.0 / (kSlug * kFt * kFt);
+  if (u == "lbf" || u == "lb") return 1.0 / kLbf;
+  if (u == "ftlbf") return 1.0 / (kLbf * kFt);
+  return std::nan("");
+}
+
 }  // namespace fdyn

@@ -21,6 +21,12 @@
 
 namespace fdyn {
 
+//! Factor from SI to a DAVE-ML (AIAA S-119) unit string: value_in_file_units = factor * value_SI.
+//! Known: nd, "" (dimensionless), pct (percent of a fraction: 100), frac, m, ft, m2, ft2, m_s,
+//! ft_s, kt (knots), rad, deg, rad_s, deg_s, kg, slug, kgm2, slugft2, N, lbf, lb (as lbf),
+//! Nm, ftlbf. NaN for any other string.
+double daveml_unit_from_si(const std::string& unit);
+
 class DavemlModel {
  public:
   //! Loads and checks a DAVE-ML file. Throws InputError "file:line: element <name>: ...".

@@ -92,6 +92,11 @@ double RigidBodyVehicle::thrust(const Vec& x, const Vec& u, const Environment& e
   const RigidBodyState s = RigidBodyState::from(x.data());
   const AtmosphereState atm = env.atmosphere.at(s.r_g.y());
   const double V = (s.v_b - s.C_bg() * env.wind_at(t, s.r_g)).norm();
+  if (p_.propulsion.daveml) {
+    Vec3 F, M;
+    p_.propulsion.daveml->loads(u0, s.r_g.y(), V / atm.speed_of_sound, F, M);
+    return F.x();
+  }
   return u0 * max_thrust_at(s.r_g.y(), V / atm.speed_of_sound, env);
 }
 
@@ -100,13 +105,19 @@ void RigidBodyVehicle::aero_loads(double t, const Vec& x, const Vec& u, const En
   F_b.setZero();
   M_b.setZero();
   const RigidBodyState s = RigidBodyState::from(x.data());
-  const double T = thrust(x, u, env, t);
-  if (p_.propulsion.present) {
-    const Vec3 Ft = T * p_.propulsion.direction_b;
+  if (p_.propulsion.daveml) {  // propulsion: {daveml: FILE}: force and moment about the CG
+    const AtmosphereState atm = env.atmosphere.at(s.r_g.y());
+    const double V = (s.v_b - s.C_bg() * env.wind_at(t, s.r_g)).norm();
+    Vec3 Ft, Mt;
+    p_.propulsion.daveml->loads(u.size() > 0 ? u[0] : 0.0, s.r_g.y(), V / atm.speed_of_sound, Ft, Mt);
+    F_b += Ft;
+    M_b += Mt;
+  } else if (p_.propulsion.present) {
+    const Vec3 Ft = thrust(x, u, env, t) * p_.propulsion.direction_b;
     F_b += Ft;
     M_b += (p_.propulsion.position_b - p_.cg_b).cross(Ft);
   } else {
-    F_b.x() += T;
+    F_b.x() += thrust(x, u, env, t);
   }
   if (p_.area <= 0.0) return;
   const Vec3 v_air_b = s.v_b - s.C_bg() * env.wind_at(t, s.r_g);
@@ -204,6 +215,50 @@ std::optional<std::string> RigidBodyVehicle::check_state(double, const Vec& x) c
 // ---- loader -----------------------------------------------------------------------------
 
 namespace {
+std::map<std::string, double> read_held(const ConfigNode& parent) {
+  std::map<std::string, double> held;
+  if (auto st = parent.get("set"))
+    for (const auto& k : st->keys()) held[k] = (*st)[k].number();
+  return held;
+}
+
+// mass_properties: {daveml: FILE, set: {...}}: mass, inertia (NED body axes -> GOST) and the CG
+// relative to the moment reference centre (the vehicle frame's origin). Throws InputError.
+void read_daveml_mass_properties(const ConfigNode& mp, RigidBodyParams& p) {
+  const auto file = mp["daveml"].path();
+  const DavemlModel m = DavemlModel::load(file);
+  std::vector<std::pair<int, double>> in;
+  for (const auto& [k, v] : read_held(mp)) {
+    const int i = m.find(k);
+    if (i < 0) throw InputError(file.string() + ": no variable '" + k + "' to set");
+    in.emplace_back(i, v);
+  }
+  const auto val = m.evaluate(in);
+  auto get = [&](const char* name, bool required) {
+    const int i = m.find(name);
+    if (i < 0) {
+      if (required) throw InputError(file.string() + ": no variable '" + std::string(name) + "'");
+      return 0.0;
+    }
+    const auto& var = m.variables()[static_cast<std::size_t>(i)];
+    const double f = daveml_unit_from_si(var.units);
+    const double x = val[static_cast<std::size_t>(i)];
+    if (std::isnan(f)) throw InputError(file.string() + ": variable '" + name + "': unit '" + var.units + "' not understood");
+    if (!std::isfinite(x)) throw InputError(file.string() + ": variable '" + name + "' has no value");
+    return x / f;
+  };
+  p.mass.mass = get("totalMass", true);
+  if (!(p.mass.mass > 0.0)) throw InputError(file.string() + ": totalMass: expected a positive mass");
+  const double Ixx = get("bodyMomentOfInertia_Roll", true), Iyy = get("bodyMomentOfInertia_Pitch", true),
+               Izz = get("bodyMomentOfInertia_Yaw", true);
+  const double Ixy = get("bodyProductOfInertia_XY", false), Iyz = get("bodyProductOfInertia_YZ", false),
+               Izx = get("bodyProductOfInertia_ZX", false);
+  // GOST body axes: x = x_ned, y = -z_ned, z = y_ned.
+  p.mass.inertia = inertia_tensor(Ixx, Izz, Iyy, -Izx, Ixy, -Iyz);
+  p.cg_b = Vec3(get("bodyPositionOfCmWrtMrc_X", false), -get("bodyPositionOfCmWrtMrc_Z", false),
+                get("bodyPositionOfCmWrtMrc_Y", false));
+}
+
 AeroCoefficient read_coefficient(const ConfigNode& n) {
   AeroCoefficient c;
   if (n.is_scalar()) {
@@ -262,16 +317,27 @@ VehiclePtr load_rigid_body_vehicle(const ConfigNode& root) {
   RigidBodyParams p;
   p.name = root.string_or("name", root.file().stem().string());
   const auto mp = root["mass_properties"];
-  mp.expect_keys({"mass", "inertia", "cg"});
-  p.mass.mass = mp["mass"].positive(Dim::mass);
-  const auto in = mp["inertia"];
-  in.expect_keys({"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"});
-  const double Ixx = in["Ixx"].positive(Dim::inertia), Iyy = in["Iyy"].positive(Dim::inertia),
-               Izz = in["Izz"].positive(Dim::inertia);
-  const double Ixy = in.number_or("Ixy", 0.0, Dim::inertia), Ixz = in.number_or("Ixz", 0.0, Dim::inertia),
-               Iyz = in.number_or("Iyz", 0.0, Dim::inertia);
-  p.mass.inertia = inertia_tensor(Ixx, Iyy, Izz, Ixy, Ixz, Iyz);
-  if (const std::string bad = inertia_tensor_problem(p.mass.inertia); !bad.empty()) in.fail(bad);
+  mp.expect_keys({"daveml", "set", "mass", "inertia", "cg"});
+  if (mp.has("set") && !mp.has("daveml")) mp["set"].fail("no 'set' without 'daveml' (the DAVE-ML mass-properties file)");
+  if (mp.has("daveml")) {
+    try {
+      read_daveml_mass_properties(mp, p);
+    } catch (const InputError& e) {
+      mp["daveml"].fail(std::string("a usable DAVE-ML mass-properties model: ") + e.what());
+    }
+  }
+  if (!mp.has("daveml") || mp.has("mass")) p.mass.mass = mp["mass"].positive(Dim::mass);
+  if (!mp.has("daveml") || mp.has("inertia")) {
+    const auto in = mp["inertia"];
+    in.expect_keys({"Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"});
+    const double Ixx = in["Ixx"].positive(Dim::inertia), Iyy = in["Iyy"].positive(Dim::inertia),
+                 Izz = in["Izz"].positive(Dim::inertia);
+    const double Ixy = in.number_or("Ixy", 0.0, Dim::inertia), Ixz = in.number_or("Ixz", 0.0, Dim::inertia),
+                 Iyz = in.number_or("Iyz", 0.0, Dim::inertia);
+    p.mass.inertia = inertia_tensor(Ixx, Iyy, Izz, Ixy, Ixz, Iyz);
+  }
+  if (const std::string bad = inertia_tensor_problem(p.mass.inertia); !bad.empty())
+    (mp.has("inertia") ? mp["inertia"] : mp["daveml"]).fail(bad);
   if (auto c = mp.get("cg")) p.cg_b = c->vec3(Dim::length);
   if (auto ref = root.get("reference")) {
     ref->expect_keys({"area", "span", "chord", "point"});
@@ -285,9 +351,7 @@ VehiclePtr load_rigid_body_vehicle(const ConfigNode& root) {
       if (aero->choice({"none"}) == "none") p.area = 0.0;
     } else if (aero->has("daveml")) {
       aero->expect_keys({"daveml", "set"});
-      std::map<std::string, double> held;
-      if (auto st = aero->get("set"))
-        for (const auto& k : st->keys()) held[k] = (*st)[k].number();
+      const std::map<std::string, double> held = read_held(*aero);
       try {
         p.daveml = std::make_shared<DavemlAero>((*aero)["daveml"].path(), held);
       } catch (const InputError& e) {
@@ -316,7 +380,19 @@ VehiclePtr load_rigid_body_vehicle(const ConfigNode& root) {
         if (auto c = aero->get(mn[i])) p.moment[i] = read_coefficient(*c);
     }
   }
-  if (auto pr = root.get("propulsion")) {
+  if (auto pr = root.get("propulsion"); pr && pr->has("daveml")) {
+    pr->expect_keys({"daveml", "set"});
+    auto& e = p.propulsion;
+    e.present = true;
+    try {
+      e.daveml = std::make_shared<DavemlPropulsion>((*pr)["daveml"].path(), read_held(*pr));
+    } catch (const InputError& err) {
+      (*pr)["daveml"].fail(std::string("a usable DAVE-ML propulsion model: ") + err.what());
+    }
+    Vec3 F, M;
+    e.daveml->loads(1.0, 0.0, 0.0, F, M);
+    p.max_thrust = std::max(F.norm(), 1.0);  // [N] full throttle, sea level, Mach 0 (scales only)
+  } else if (pr) {
     pr->expect_keys({"max_thrust", "density_exponent", "max_thrust_table", "position", "direction", "time_constant"});
     p.max_thrust = (*pr)["max_thrust"].non_negative(Dim::force);
     // The old form {max_thrust} keeps the thrust input [N]; any other field makes it an engine.

@@ -19,11 +19,19 @@
 //! lapse T_max = T_SL (rho / rho_SL)^n; the engine follows throttle * T_max with a first-order lag
 //! (state `engine_thrust` [N], dT/dt = (throttle T_max - T) / tau; no state when tau = 0); the
 //! thrust acts at `position` along the unit vector `direction` (body axes).
+//! Or `propulsion: {daveml: FILE, set: {VARID: value}}`: force and moment of a DAVE-ML engine
+//! model (aero/daveml_propulsion.hpp) through the CG, no lag.
+//! Mass properties may come from a DAVE-ML file: `mass_properties: {daveml: FILE, set: {...}}`
+//! reads totalMass, bodyMomentOfInertia_Roll/_Pitch/_Yaw, bodyProductOfInertia_XY/_YZ/_ZX
+//! (NED body axes, products as integrals of x y dm etc.) and bodyPositionOfCmWrtMrc_X/_Y/_Z (the
+//! CG relative to the moment reference centre, which is then the origin of the vehicle frame);
+//! `mass`, `inertia` or `cg` given beside `daveml` replace the file's values.
 //! Control ranges (throttle, delta_e, delta_a, delta_r) bound the trim unknowns.
 #include <array>
 #include <memory>
 
 #include "fdyn/aero/daveml_aero.hpp"
+#include "fdyn/aero/daveml_propulsion.hpp"
 #include "fdyn/body/rigid_body.hpp"
 #include "fdyn/math/table.hpp"
 #include "fdyn/vehicle/vehicle.hpp"
@@ -67,6 +75,8 @@ struct RigidBodyParams {
     Vec3 position_b = Vec3::Zero();  //!< [m] point of application, vehicle reference frame
     Vec3 direction_b = Vec3::UnitX();  //!< unit thrust direction, body axes
     double time_constant = 0.0;    //!< [s] engine lag (0: thrust follows the throttle at once)
+    //! if set: force and moment from a DAVE-ML engine model (throttle, height, Mach) instead
+    std::shared_ptr<const DavemlPropulsion> daveml;
   } propulsion;
   //! Ranges of the inputs (throttle or thrust, delta_e, delta_a, delta_r), SI; trim bounds.
   std::array<std::array<double, 2>, 4> control_range{{{0.0, 0.0}, {-0.5236, 0.5236}, {-0.5236, 0.5236}, {-0.5236, 0.5236}}};
