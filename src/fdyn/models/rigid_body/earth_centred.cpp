@@ -18,6 +18,10 @@ EarthCentredVehicle::EarthCentredVehicle(VehiclePtr inner, const Earth& earth, c
   if (!body_)
     throw InputError("vehicle '" + inner_->name() + "' (type " + inner_->type() +
                      ") cannot fly over a round Earth: only rigid-body vehicles can (environment: earth: flat)");
+  if (body_->has_engine_state())
+    throw InputError("vehicle '" + inner_->name() +
+                     "' has an engine lag (propulsion: time_constant), which the round-Earth state does not carry "
+                     "(set time_constant: 0 or fly over a flat Earth)");
   states_ = {{"x_ecef", "m"},  {"y_ecef", "m"},  {"z_ecef", "m"},    {"V_x_ecef", "m/s"}, {"V_y_ecef", "m/s"},
              {"V_z_ecef", "m/s"}, {"q_w", "1"},  {"q_x", "1"},       {"q_y", "1"},        {"q_z", "1"},
              {"omega_x", "rad/s"}, {"omega_y", "rad/s"}, {"omega_z", "rad/s"}};
@@ -63,10 +67,49 @@ EarthCentredVehicle::Local EarthCentredVehicle::local(const Vec& x) const {
   s.r_g = Vec3(0.0, L.geo.altitude, 0.0);
   s.v_b = L.C_eb.transpose() * Vec3(x[kV], x[kV + 1], x[kV + 2]);
   s.q_gb = Quat(L.C_le * L.C_eb);
-  s.omega_b = Vec3(x[kW], x[kW + 1], x[kW + 2]);
+  // Body rates relative to the Earth (the still air mass): the aerodynamic damping and the
+  // standard omega_* outputs see these; the inertial ones are the state.
+  s.omega_b = Vec3(x[kW], x[kW + 1], x[kW + 2]) - L.C_eb.transpose() * earth.omega_e();
   L.x13.resize(rb::kSize);
   s.to(L.x13.data());
   return L;
+}
+
+Geodetic EarthCentredVehicle::point_of(const Vec3& position_g) const {
+  const Geodetic g0{deg2rad(origin_.latitude_deg), deg2rad(origin_.longitude_deg), origin_.altitude_m};
+  const Mat3 C_le0 = C_local_from_ecef(g0.latitude, g0.longitude);
+  Geodetic gh = g0;
+  gh.altitude += position_g.y();
+  return earth_.geodetic_from_ecef(earth_.ecef_from_geodetic(gh) + C_le0.transpose() * Vec3(position_g.x(), 0.0, position_g.z()));
+}
+
+Vec EarthCentredVehicle::from_local(const Geodetic& g, const Vec& x13) const {
+  const RigidBodyState s = RigidBodyState::from(x13.data());
+  const Mat3 C_eb = C_local_from_ecef(g.latitude, g.longitude).transpose() * s.q_gb.toRotationMatrix();
+  const Quat q_eb(C_eb);
+  const Vec3 r = earth_.ecef_from_geodetic(g), v_e = C_eb * s.v_b;
+  Vec x(rb::kSize);
+  for (int i = 0; i < 3; ++i) x[kR + i] = r[i], x[kV + i] = v_e[i], x[kW + i] = s.omega_b[i];
+  x[kQ] = q_eb.w(), x[kQ + 1] = q_eb.x(), x[kQ + 2] = q_eb.y(), x[kQ + 3] = q_eb.z();
+  return x;
+}
+
+Vec3 EarthCentredVehicle::transport_rate(const Geodetic& g, const Vec3& v_l) const {
+  const double sl = std::sin(g.latitude), w = 1.0 - earth_.e2() * sl * sl;
+  const double N = earth_.semi_major / std::sqrt(w), M = earth_.semi_major * (1.0 - earth_.e2()) / (w * std::sqrt(w));
+  const double ve = v_l.z(), vn = v_l.x();
+  return Vec3(ve / (N + g.altitude), ve * std::tan(g.latitude) / (N + g.altitude), -vn / (M + g.altitude));
+}
+
+Vec3 EarthCentredVehicle::earth_rate_local(const Geodetic& g) const {
+  return C_local_from_ecef(g.latitude, g.longitude) * earth_.omega_e();
+}
+
+Vec3 EarthCentredVehicle::local_acceleration(const Vec& x, const Vec& xdot) const {
+  const Geodetic g = earth_.geodetic_from_ecef(Vec3(x[kR], x[kR + 1], x[kR + 2]));
+  const Mat3 C_le = C_local_from_ecef(g.latitude, g.longitude);
+  const Vec3 v_l = C_le * Vec3(x[kV], x[kV + 1], x[kV + 2]);
+  return C_le * Vec3(xdot[kV], xdot[kV + 1], xdot[kV + 2]) - transport_rate(g, v_l).cross(v_l);
 }
 
 Vec EarthCentredVehicle::initial_state(const InitialCondition& ic, const Environment& env) const {

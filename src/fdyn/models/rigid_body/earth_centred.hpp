@@ -48,8 +48,9 @@ class EarthCentredVehicle final : public Vehicle {
   std::optional<std::string> check_state(double t, const Vec& x) const override;
   const Vehicle& inner() const { return *inner_; }
 
-  //! The inner vehicle's 13-number state in the local normal axes at the point of x, and the
-  //! geodetic point and C_local_from_ecef there.
+  //! The inner vehicle's 13-number state in the local normal axes at the point of x (body rates
+  //! relative to the Earth, i.e. to the still air mass), and the geodetic point and
+  //! C_local_from_ecef there.
   struct Local {
     Geodetic geo;
     Mat3 C_le;
@@ -58,6 +59,23 @@ class EarthCentredVehicle final : public Vehicle {
   };
   Local local(const Vec& x) const;
   const Earth& earth() const { return earth_; }
+  //! The geodetic point at `position_g` from the origin (north/east on the origin's tangent
+  //! plane, up = height above the origin's altitude), as initial_state() places the start.
+  Geodetic point_of(const Vec3& position_g) const;
+  //! The state at the geodetic point g from a local 13-number state (its r_g is ignored; v_b
+  //! Earth-relative, attitude relative to the local normal axes at g, omega_b relative to
+  //! inertial space).
+  Vec from_local(const Geodetic& g, const Vec& x13) const;
+  //! Angular velocity of the local normal axes relative to the Earth (transport rate) at g for
+  //! the Earth-relative velocity v_l, both in local normal axes [rad/s]:
+  //! (v_east / (N + h), v_east tan(lat) / (N + h), -v_north / (M + h)), M, N the meridian and
+  //! prime-vertical radii of curvature.
+  Vec3 transport_rate(const Geodetic& g, const Vec3& v_l) const;
+  //! The Earth's rate in local normal axes at g [rad/s].
+  Vec3 earth_rate_local(const Geodetic& g) const;
+  //! Rate of change of the Earth-relative velocity's local-normal-axes components (as the local
+  //! frame sees it) from the state and its derivative: C_le dv_e/dt - w_en x v_l [m/s^2].
+  Vec3 local_acceleration(const Vec& x, const Vec& xdot) const;
 
  private:
   VehiclePtr inner_;

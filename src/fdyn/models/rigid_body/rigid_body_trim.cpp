@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "fdyn/io/errors.hpp"
+#include "fdyn/models/rigid_body/earth_centred.hpp"
 #include "fdyn/models/rigid_body/rigid_body_vehicle.hpp"
 
 namespace fdyn {
@@ -24,7 +25,7 @@ std::string fmt(const char* f, double v) {
 }  // namespace
 
 std::vector<std::string> RigidBodyTrim::condition_keys() const {
-  return {"speed", "height", "climb_rate", "bank", "heading", "sideslip"};
+  return {"speed", "height", "climb_rate", "bank", "heading", "sideslip", "lateral"};
 }
 
 LinearizationChart RigidBodyTrim::chart(const Vehicle& v) const {
@@ -36,12 +37,19 @@ LinearizationChart RigidBodyTrim::chart(const Vehicle& v) const {
 
 VehicleTrim RigidBodyTrim::trim(const Vehicle& veh, const Environment& env, const ConfigNode& n,
                                 const TrimRequest& req) const {
-  const auto& v = dynamic_cast<const RigidBodyVehicle&>(veh);
+  // Over a round Earth (earth_centred.hpp) the trim is steady flight relative to the local
+  // normal axes: attitude fixed relative to them, Earth-relative velocity constant in them
+  // (Coriolis, centripetal and transport-rate terms included), body rates = turn rate + Earth
+  // rate + transport rate.
+  const auto* ec = dynamic_cast<const EarthCentredVehicle*>(&veh);
+  const auto& v = dynamic_cast<const RigidBodyVehicle&>(ec ? ec->inner() : veh);
   const RigidBodyParams& p = v.params();
   n.expect_keys(condition_keys());
   if (!n.has("speed")) n.fail("a trim condition with 'speed' (the airspeed of the steady flight)");
   const double V = n["speed"].in_range(1.0, p.max_airspeed, Dim::velocity);
-  const double H = n.has("height") ? n["height"].number(Dim::length) : req.position_g.y();
+  const double H_req = n.has("height") ? n["height"].number(Dim::length) : req.position_g.y();
+  const Geodetic geo = ec ? ec->point_of(Vec3(req.position_g.x(), H_req, req.position_g.z())) : Geodetic{};
+  const double H = ec ? geo.altitude : H_req;  // round Earth: height above the ellipsoid
   if (!env.atmosphere.in_range(H)) n.fail("a trim height inside the atmosphere model's range");
   const double climb = n.number_or("climb_rate", 0.0, Dim::velocity);
   if (std::abs(climb) >= V) n["climb_rate"].fail("a climb rate smaller in magnitude than the speed");
@@ -50,11 +58,16 @@ VehicleTrim RigidBodyTrim::trim(const Vehicle& veh, const Environment& env, cons
   const double beta = n.has("sideslip") ? n["sideslip"].in_range(-0.5, 0.5, Dim::angle) : 0.0;
   if (beta != 0.0 && bank != 0.0) n["sideslip"].fail("no sideslip in a coordinated turn (bank given)");
   if (p.area <= 0.0) n.fail("a vehicle with aerodynamics (this one has none, so no steady flight exists)");
+  // lateral: fixed: the longitudinal trim (wings level, aileron and rudder at 0; unknowns alpha,
+  // theta, throttle, elevator; residuals the axial, normal and pitch accelerations and the climb
+  // rate), as a trim with the roll held prescribes; the lateral residuals are left as they are.
+  const bool lateral_fixed = n.has("lateral") && n["lateral"].choice({"free", "fixed"}) == "fixed";
+  if (lateral_fixed && bank != 0.0) n["lateral"].fail("'free' in a coordinated turn (bank given)");
 
   const double g = env.gravity.at(H);
   const double turn_rate = g * std::tan(bank) / V;  // [rad/s] right turn for bank > 0
   const bool engine = v.has_engine_state();
-  const Vec3 r_g(req.position_g.x(), H, req.position_g.z());
+  const Vec3 r_g = ec ? Vec3(0.0, H, 0.0) : Vec3(req.position_g.x(), H, req.position_g.z());
   const double rho = env.atmosphere.at(H).density;
   const double qS = 0.5 * rho * V * V * p.area;
   const double W = p.mass.mass * g;
@@ -78,8 +91,9 @@ VehicleTrim RigidBodyTrim::trim(const Vehicle& veh, const Environment& env, cons
                        "domega_z/dt (rad/s^2)", "(V_y,g - climb_rate) / V"};
   if (engine) pr.residual_names.push_back("dT/dt / T_SL (1/s)");
   const int nx = static_cast<int>(v.states().size());
-  auto build = [&](const Vec& z, Vec& x, Vec& u) {
-    x = Vec::Zero(nx);
+  // The local state x13 (flat: the state itself) and the vehicle's state x.
+  auto build = [&](const Vec& z, Vec& x13, Vec& x, Vec& u) {
+    x13 = Vec::Zero(nx);
     RigidBodyState s;
     s.r_g = r_g;
     EulerAngles e;
@@ -91,17 +105,29 @@ VehicleTrim RigidBodyTrim::trim(const Vehicle& veh, const Environment& env, cons
     const double al = z[0];
     const Vec3 v_air_b(V * std::cos(al) * std::cos(beta), -V * std::sin(al) * std::cos(beta), V * std::sin(beta));
     s.v_b = v_air_b + C_bg * env.wind_at(0.0, r_g);
-    s.omega_b = C_bg * Vec3(0.0, -turn_rate, 0.0);
-    s.to(x.data());
-    if (engine) x[rb::kSize] = z[7];
+    Vec3 w_l(0.0, -turn_rate, 0.0);
+    if (ec) w_l += ec->earth_rate_local(geo) + ec->transport_rate(geo, C_bg.transpose() * s.v_b);
+    s.omega_b = C_bg * w_l;
+    s.to(x13.data());
+    if (engine) x13[rb::kSize] = z[7];
+    x = ec ? ec->from_local(geo, x13) : x13;
     u = Vec(4);
     u << z[3], z[4], z[5], z[6];
   };
-  Vec xs, us, xd(nx);
+  Vec x13s, xs, us, xd(static_cast<Eigen::Index>(veh.states().size()));
   pr.residual = [&](const Vec& z, Vec& r) {
-    build(z, xs, us);
-    v.derivatives(0.0, xs, us, env, xd);
+    build(z, x13s, xs, us);
+    veh.derivatives(0.0, xs, us, env, xd);
     r.resize(static_cast<Eigen::Index>(pr.residual_names.size()));
+    if (ec) {
+      const RigidBodyState s = RigidBodyState::from(x13s.data());
+      const Vec3 v_l = s.C_bg().transpose() * s.v_b;
+      const Vec3 a_l = ec->local_acceleration(xs, xd) - Vec3(0.0, -turn_rate, 0.0).cross(v_l);
+      r.head<3>() = s.C_bg() * a_l / g;
+      r.segment<3>(3) = xd.segment<3>(rb::kOmega);
+      r[6] = (v_l.y() - climb) / V;
+      return;
+    }
     r.head<3>() = xd.segment<3>(rb::kVel) / g;
     r.segment<3>(3) = xd.segment<3>(rb::kOmega);
     r[6] = (xd[rb::kPos + 1] - climb) / V;
@@ -110,11 +136,39 @@ VehicleTrim RigidBodyTrim::trim(const Vehicle& veh, const Environment& env, cons
   TrimSettings ts;
   ts.max_iterations = req.max_iterations;
   ts.tolerance = req.tolerance;
-  if (req.trace) ts.trace = [&](const TrimIterate& it) { req.trace(it, pr.residual_names); };
-  const TrimResult tr = solve_trim(pr, ts);
+  // The problem solved: all unknowns, or the longitudinal ones (lateral: fixed).
+  std::vector<int> keep_z, keep_r;
+  for (int i = 0; i < static_cast<int>(pr.unknowns.size()); ++i)
+    if (!lateral_fixed || (i != 2 && i != 5 && i != 6)) keep_z.push_back(i);
+  for (int i = 0; i < static_cast<int>(pr.residual_names.size()); ++i)
+    if (!lateral_fixed || (i != 2 && i != 3 && i != 4)) keep_r.push_back(i);
+  Vec z_full(static_cast<Eigen::Index>(pr.unknowns.size()));
+  for (std::size_t i = 0; i < pr.unknowns.size(); ++i) z_full[static_cast<Eigen::Index>(i)] = pr.unknowns[i].initial;
+  TrimProblem ps;
+  for (int i : keep_z) ps.unknowns.push_back(pr.unknowns[static_cast<std::size_t>(i)]);
+  for (int i : keep_r) ps.residual_names.push_back(pr.residual_names[static_cast<std::size_t>(i)]);
+  Vec r_full;
+  ps.residual = [&](const Vec& zs, Vec& rs) {
+    Vec zf = z_full;
+    for (std::size_t k = 0; k < keep_z.size(); ++k) zf[keep_z[k]] = zs[static_cast<Eigen::Index>(k)];
+    pr.residual(zf, r_full);
+    rs.resize(static_cast<Eigen::Index>(keep_r.size()));
+    for (std::size_t k = 0; k < keep_r.size(); ++k) rs[static_cast<Eigen::Index>(k)] = r_full[keep_r[k]];
+  };
+  if (req.trace) ts.trace = [&](const TrimIterate& it) { req.trace(it, ps.residual_names); };
+  TrimResult tr = solve_trim(ps, ts);
+  {  // back to the full unknowns
+    Vec zf = z_full;
+    for (std::size_t k = 0; k < keep_z.size(); ++k) zf[keep_z[k]] = tr.z[static_cast<Eigen::Index>(k)];
+    tr.z = zf;
+    pr.residual(zf, r_full);
+    tr.residual = r_full;  // every residual, the lateral ones too (reported, not solved with lateral: fixed)
+    for (int& b : tr.binding) b = keep_z[static_cast<std::size_t>(b)];
+  }
 
   VehicleTrim out;
-  build(tr.z, out.x, out.u);
+  Vec x13;
+  build(tr.z, x13, out.x, out.u);
   out.env = env;
   out.converged = tr.converged;
   out.within_limits = tr.converged;
@@ -143,11 +197,11 @@ VehicleTrim RigidBodyTrim::trim(const Vehicle& veh, const Environment& env, cons
     out.message = "no trim found: " + tr.message;
   }
   // Record.
-  const RigidBodyState s = RigidBodyState::from(out.x.data());
+  const RigidBodyState s = RigidBodyState::from(x13.data());
   const EulerAngles e = s.euler();
   const Vec3 v_air_b = s.v_b - s.C_bg() * env.wind_at(0.0, r_g);
   const AeroAngles aa = aero_angles(v_air_b);
-  const double T = v.thrust(out.x, out.u, env, 0.0);
+  const double T = v.thrust(x13, out.u, env, 0.0);
   const Vec3 v_g = s.C_bg().transpose() * s.v_b;
   const double path = std::asin(std::clamp(v_g.y() / std::max(v_g.norm(), 1e-9), -1.0, 1.0));
   nlohmann::json& j = out.json;
@@ -159,13 +213,14 @@ VehicleTrim RigidBodyTrim::trim(const Vehicle& veh, const Environment& env, cons
   j["iterations"] = tr.iterations;
   j["evaluations"] = tr.evaluations;
   j["solver"] = to_json(tr, pr);
+  if (lateral_fixed) j["lateral"] = "fixed";
   j["flight"] = {{"airspeed_m_s", aa.airspeed}, {"alpha_deg", rad2deg(aa.alpha)}, {"beta_deg", rad2deg(aa.beta)},
                  {"theta_deg", rad2deg(e.theta)}, {"gamma_deg", rad2deg(e.gamma)}, {"psi_deg", rad2deg(e.psi)},
                  {"flight_path_deg", rad2deg(path)}, {"height_m", H}, {"climb_rate_m_s", v_g.y()},
                  {"turn_rate_deg_s", rad2deg(turn_rate)}, {"mach", aa.airspeed / env.atmosphere.at(H).speed_of_sound},
                  {"thrust_N", T}, {"load_factor", 1.0 / std::cos(bank)}};
   for (Eigen::Index i = 0; i < out.u.size(); ++i) j["controls"][v.inputs()[static_cast<std::size_t>(i)].name] = out.u[i];
-  for (Eigen::Index i = 0; i < out.x.size(); ++i) j["state"][v.states()[static_cast<std::size_t>(i)].name] = out.x[i];
+  for (Eigen::Index i = 0; i < out.x.size(); ++i) j["state"][veh.states()[static_cast<std::size_t>(i)].name] = out.x[i];
   std::string t;
   t += "# " + v.name() + ": " + out.message + "\n";
   t += fmt("residual (scaled) %.3e", tr.residual_norm) + fmt("   iterations %.0f", tr.iterations) +
