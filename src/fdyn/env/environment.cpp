@@ -1,5 +1,9 @@
 #include "fdyn/env/environment.hpp"
 
+#include <memory>
+
+#include "fdyn/io/table_reader.hpp"
+
 namespace fdyn {
 
 double Gravity::at(double h) const {
@@ -35,12 +39,31 @@ Gravity read_gravity(const ConfigNode& n) {
   return g;
 }
 
+Vec3 WindProfile::at(double h) const {
+  return Vec3(north.empty() ? 0.0 : north(h), up.empty() ? 0.0 : up(h), east.empty() ? 0.0 : east(h));
+}
+
+WindProfile read_wind_profile(const ConfigNode& n) {
+  n.expect_keys({"north", "up", "east"});
+  if (!n.has("north") && !n.has("up") && !n.has("east"))
+    n.fail("a wind profile with at least one of north, up, east (tables of wind speed [m/s] vs height [m])");
+  WindProfile w;
+  if (auto t = n.get("north")) w.north = read_table1d(*t, Dim::length, Dim::velocity);
+  if (auto t = n.get("up")) w.up = read_table1d(*t, Dim::length, Dim::velocity);
+  if (auto t = n.get("east")) w.east = read_table1d(*t, Dim::length, Dim::velocity);
+  return w;
+}
+
 Environment read_environment(const ConfigNode& n) {
-  n.expect_keys({"atmosphere", "gravity", "wind_g", "earth"});
+  n.expect_keys({"atmosphere", "gravity", "wind_g", "wind_profile", "earth"});
   Environment e;
   if (auto a = n.get("atmosphere")) e.atmosphere = read_atmosphere(*a);
   if (auto g = n.get("gravity")) e.gravity = read_gravity(*g);
   if (auto w = n.get("wind_g")) e.wind_g = w->vec3(Dim::velocity);
+  if (auto w = n.get("wind_profile")) {
+    auto profile = std::make_shared<const WindProfile>(read_wind_profile(*w));
+    e.wind_field = [profile](double, const Vec3& r_g) { return profile->at(r_g.y()); };
+  }
   // `earth:` (env/earth.hpp) is read by the scenario loader, which flies a round Earth with
   // the Earth-centred vehicle wrapper (models/rigid_body/earth_centred.hpp).
   return e;

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "fdyn/env/atmosphere.hpp"
+#include "fdyn/math/table.hpp"
 #include "fdyn/math/types.hpp"
 
 namespace fdyn {
@@ -22,6 +23,19 @@ struct Gravity {
 };
 Gravity read_gravity(const ConfigNode& n);
 
+//! Wind varying with height (a shear profile): each component of the wind velocity in the local
+//! normal axes (x north, y up, z east; the air moves towards +x, +y, +z) a table in the geometric
+//! height [m] (above the flat ground or the ellipsoid), linear between the points and held
+//! beyond the ends; components without a table are 0.
+struct WindProfile {
+  Table1D north, up, east;  //!< [m/s] vs height [m]
+  Vec3 at(double height_m) const;
+};
+//! Reads `wind_profile: {north: TABLE, east: TABLE, up: TABLE}` (at least one), each table as
+//! io/table_reader.hpp reads them: {x: [heights], y: [speeds]}, [[h, w], ...] pairs, or
+//! {csv: FILE, x_column: ..., y_column: ...} (CSV in m and m/s).
+WindProfile read_wind_profile(const ConfigNode& n);
+
 struct Environment {
   Atmosphere atmosphere;
   Gravity gravity;
@@ -32,7 +46,8 @@ struct Environment {
   Vec3 wind_at(double t, const Vec3& r_g) const { return wind_field ? Vec3(wind_g + wind_field(t, r_g)) : wind_g; }
 };
 
-//! Reads {atmosphere:, gravity:, wind_g: [x, y, z] m/s}. All optional (ISA, g0, calm).
+//! Reads {atmosphere:, gravity:, wind_g: [x, y, z] m/s, wind_profile: {...}}. All optional (ISA,
+//! g0, calm); a wind profile becomes the wind_field (added to wind_g).
 Environment read_environment(const ConfigNode& n);
 
 }  // namespace fdyn
