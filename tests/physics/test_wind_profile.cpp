@@ -87,7 +87,7 @@ TEST(WindProfile, SphereRelaxesToTheWindOfItsHeight) {
                           "initial: {position_g: [0, 1500, 0], velocity_g: [0, 0, 0]}\n");
   const Scenario s = load_scenario(sc);
   const RunResult r = simulate(*s.vehicle, s.environment, s.x0, s.u0, s.controllers, s.run);
-  const double ft = 0.3048, slug = 14.59390294;
+  const double ft = 0.3048, slug = 0.45359237 * 9.80665 / 0.3048;
   const double k = s.environment.atmosphere.at(1500.0).density * 0.1963495 * ft * ft * 0.1 / (2.0 * slug);
   const double w = shear(1500.0);
   const auto t = r.history.column("t"), vz = r.history.column("V_z"), h = r.history.column("y_g");

@@ -527,7 +527,7 @@ double DavemlModel::run_check(const CheckCase& c, std::string* worst) const {
 }
 
 double daveml_unit_from_si(const std::string& u) {
-  constexpr double kFt = 0.3048, kSlug = 14.59390294, kLbf = 4.4482216152605;  // exact / NIST SP 811
+  constexpr double kFt = 0.3048, kLbf = 0.45359237 * 9.80665, kSlug = kLbf / kFt;  // exact definitions
   if (u.empty() || u == "nd" || u == "frac" || u == "m" || u == "m2" || u == "m_s" || u == "rad" || u == "rad_s" ||
       u == "kg" || u == "kgm2" || u == "N" || u == "Nm")
     return 1.0;
