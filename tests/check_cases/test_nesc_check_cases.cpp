@@ -92,6 +92,7 @@ INSTANTIATE_TEST_SUITE_P(
                       NescCase{"nesc_case07_sphere_steady_wind.yaml", "Atmos_07_DroppedSphereSteadyWind"},
                       NescCase{"nesc_case08_sphere_wind_shear.yaml", "Atmos_08_DroppedSphere2DWindShear"},
                       NescCase{"nesc_case09_eastward_cannonball.yaml", "Atmos_09_EastwardCannonball"},
+                      NescCase{"nesc_case10_northward_cannonball.yaml", "Atmos_10_NorthwardCannonball"},
                       NescCase{"nesc_case11_f16_trimmed_flight.yaml", "Atmos_11_TrimCheckSubsonicF16"}),
     [](const auto& info) { return std::string(info.param.scenario).substr(0, 11); });
 

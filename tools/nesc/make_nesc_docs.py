@@ -25,6 +25,7 @@ CASES = [  # scenario, reference folder, what it checks
     ("nesc_case07_sphere_steady_wind", "Atmos_07_DroppedSphereSteadyWind", "steady wind 20 ft/s from the west"),
     ("nesc_case08_sphere_wind_shear", "Atmos_08_DroppedSphere2DWindShear", "wind shear: east wind linear in altitude, 70 ft/s at 30 000 ft to -20 ft/s at 0 ft (data file)"),
     ("nesc_case09_eastward_cannonball", "Atmos_09_EastwardCannonball", "Coriolis: cannonball fired east at 45 deg"),
+    ("nesc_case10_northward_cannonball", "Atmos_10_NorthwardCannonball", "Coriolis: cannonball fired north at 45 deg along the prime meridian"),
     ("nesc_case11_f16_trimmed_flight", "Atmos_11_TrimCheckSubsonicF16", "F-16 (DAVE-ML aero, propulsion, inertia) trimmed at 10 013 ft, 335.15 KTAS, 200 s with fixed controls"),
 ]
 TESTED = {"x_ecef", "y_ecef", "z_ecef", "altitude_msl", "latitude", "longitude", "V_north", "V_east", "V_down",
