@@ -85,6 +85,7 @@ TEST_P(NescCheckCase, WithinTheReferenceSimulations) {
 INSTANTIATE_TEST_SUITE_P(
     Atmos, NescCheckCase,
     ::testing::Values(NescCase{"nesc_case01_dropped_sphere.yaml", "Atmos_01_DroppedSphere"},
+                      NescCase{"nesc_case02_tumbling_brick_no_damping.yaml", "Atmos_02_TumblingBrickNoDamping"},
                       NescCase{"nesc_case03_tumbling_brick.yaml", "Atmos_03_TumblingBrickDamping"},
                       NescCase{"nesc_case04_sphere_round_fixed.yaml", "Atmos_04_DroppedSphereRoundNonRotation"},
                       NescCase{"nesc_case05_sphere_round_rotating.yaml", "Atmos_05_DroppedSphereRoundRotation"},

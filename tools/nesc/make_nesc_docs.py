@@ -18,6 +18,7 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CASES = [  # scenario, reference folder, what it checks
     ("nesc_case01_dropped_sphere", "Atmos_01_DroppedSphere", "gravitation, translational equations (dragless sphere, WGS-84 rotating, J2)"),
+    ("nesc_case02_tumbling_brick_no_damping", "Atmos_02_TumblingBrickNoDamping", "rotational equations: brick tumbling without aerodynamics (WGS-84 rotating, J2)"),
     ("nesc_case03_tumbling_brick", "Atmos_03_TumblingBrickDamping", "inertial coupling, DAVE-ML aerodynamic damping (brick, WGS-84 rotating, J2)"),
     ("nesc_case04_sphere_round_fixed", "Atmos_04_DroppedSphereRoundNonRotation", "gravitation, integration (round non-rotating Earth, 1/R^2)"),
     ("nesc_case05_sphere_round_rotating", "Atmos_05_DroppedSphereRoundRotation", "Earth rotation (round rotating Earth, 1/R^2)"),
