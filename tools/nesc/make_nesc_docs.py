@@ -3,7 +3,10 @@
 trajectories (fdyn compare) and writes docs/nesc_results.md (the agreement tables) and
 docs/figures/nesc/caseNN.svg (the overlay figures). docs/nesc.md links them.
 
-Usage: tools/nesc/make_nesc_docs.py [--fdyn build/fdyn] [--out out/nesc]
+Usage: tools/nesc/make_nesc_docs.py [--fdyn build/fdyn] [--out out/nesc] [--check]
+--check: regenerate into memory and compare with the committed docs/nesc_results.md (wall
+times aside); exit 1 when they differ (stale) or a case is outside its tolerance.
+Tolerances per case and variable: data/nesc/tolerances.csv (as the C++ test reads them).
 Standard library only (the tables come from fdyn's own compare output)."""
 import argparse
 import csv
@@ -15,25 +18,80 @@ import sys
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CASES = [  # scenario, reference folder, what it checks
     ("nesc_case01_dropped_sphere", "Atmos_01_DroppedSphere", "gravitation, translational equations (dragless sphere, WGS-84 rotating, J2)"),
+    ("nesc_case02_tumbling_brick_no_damping", "Atmos_02_TumblingBrickNoDamping", "rotational equations: brick tumbling without aerodynamics (WGS-84 rotating, J2)"),
     ("nesc_case03_tumbling_brick", "Atmos_03_TumblingBrickDamping", "inertial coupling, DAVE-ML aerodynamic damping (brick, WGS-84 rotating, J2)"),
     ("nesc_case04_sphere_round_fixed", "Atmos_04_DroppedSphereRoundNonRotation", "gravitation, integration (round non-rotating Earth, 1/R^2)"),
     ("nesc_case05_sphere_round_rotating", "Atmos_05_DroppedSphereRoundRotation", "Earth rotation (round rotating Earth, 1/R^2)"),
     ("nesc_case06_sphere_ellipsoid", "Atmos_06_DroppedSphereEllipsoidalNoWind", "ellipsoidal Earth (WGS-84 rotating, J2)"),
     ("nesc_case07_sphere_steady_wind", "Atmos_07_DroppedSphereSteadyWind", "steady wind 20 ft/s from the west"),
+    ("nesc_case08_sphere_wind_shear", "Atmos_08_DroppedSphere2DWindShear", "wind shear: east wind linear in altitude, 70 ft/s at 30 000 ft to -20 ft/s at 0 ft (data file)"),
     ("nesc_case09_eastward_cannonball", "Atmos_09_EastwardCannonball", "Coriolis: cannonball fired east at 45 deg"),
+    ("nesc_case10_northward_cannonball", "Atmos_10_NorthwardCannonball", "Coriolis: cannonball fired north at 45 deg along the prime meridian"),
+    ("nesc_case11_f16_trimmed_flight", "Atmos_11_TrimCheckSubsonicF16", "F-16 (DAVE-ML aero, propulsion, inertia) trimmed at 10 013 ft, 335.15 KTAS, 200 s with fixed controls"),
 ]
 TESTED = {"x_ecef", "y_ecef", "z_ecef", "altitude_msl", "latitude", "longitude", "V_north", "V_east", "V_down",
           "heading", "theta", "gamma", "p_inertial", "q_inertial", "r_inertial"}
+
+
+GROUP = {"x_ecef": "position", "y_ecef": "position", "z_ecef": "position", "altitude_msl": "position",
+         "latitude": "latlon", "longitude": "latlon", "V_north": "velocity", "V_east": "velocity",
+         "V_down": "velocity", "heading": "attitude", "theta": "attitude", "gamma": "attitude",
+         "p_inertial": "rates", "q_inertial": "rates", "r_inertial": "rates"}
+
+
+def load_tolerances():
+    """{(scope, variable): (tolerance, reason)} from data/nesc/tolerances.csv."""
+    tol = {}
+    for line in (ROOT / "data" / "nesc" / "tolerances.csv").read_text().splitlines()[1:]:
+        if not line or line.startswith("#"):
+            continue
+        scope, var, value, unit, reason = line.split(",", 4)
+        tol[(scope, var)] = (float(value), unit, reason)
+    return tol
+
+
+def tolerance(tol, scen, var):
+    return tol.get((scen, var)) or tol[("default", GROUP[var])]
+
+
+def strip_wall(text):
+    """The docs without the wall-time column (the only figure that changes between runs)."""
+    out = []
+    for line in text.splitlines():
+        cells = line.split("|")
+        if line.startswith("| nesc_case") and len(cells) > 5:
+            cells[3] = " "
+        out.append("|".join(cells))
+    return "\n".join(out)
+
+
+def same_figures(a, b):
+    """Equal texts, numbers within 1 % or 1e-9 (round-off differs between builds: ASan, compilers)."""
+    import re
+    num = re.compile(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?")
+    ta, tb = num.split(a), num.split(b)
+    na, nb = num.findall(a), num.findall(b)
+    if ta != tb or len(na) != len(nb):
+        return False
+    for x, y in zip(na, nb):
+        x, y = float(x), float(y)
+        if abs(x - y) > 1e-9 and abs(x - y) > 0.01 * max(abs(x), abs(y)):
+            return False
+    return True
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--fdyn", default=str(ROOT / "build" / "fdyn"))
     ap.add_argument("--out", default=str(ROOT / "out" / "nesc"))
+    ap.add_argument("--check", action="store_true")
     a = ap.parse_args()
     out = pathlib.Path(a.out)
+    tol = load_tolerances()
     figs = ROOT / "docs" / "figures" / "nesc"
-    figs.mkdir(parents=True, exist_ok=True)
+    if not a.check:
+        figs.mkdir(parents=True, exist_ok=True)
+    failed = []
     lines = ["# NESC check cases: measured agreement",
              "",
              "Generated by `tools/nesc/make_nesc_docs.py` from real runs of `data/scenarios/nesc/` "
@@ -41,33 +99,56 @@ def main():
              "\"outside\" is the largest distance of fdyn outside the envelope (min..max) of the "
              "reference simulations over the whole case, 0 when fdyn lies inside it. See docs/nesc.md.",
              ""]
-    summary = ["| case | checks | wall time [s] | largest 'outside' (tested variables) | figure |", "|---|---|---:|---|---|"]
+    summary = ["| case | checks | wall time [s] | largest 'outside' (tested variables) | its tolerance | all within tolerance | figure |",
+               "|---|---|---:|---|---|---|---|"]
     for scen, ref, what in CASES:
         sfile = ROOT / "data" / "scenarios" / "nesc" / (scen + ".yaml")
         if not sfile.exists():
             continue
         rdir = out / scen
-        r = subprocess.run([a.fdyn, "run", str(sfile), "--out", str(rdir)], capture_output=True, text=True)
+        r = subprocess.run([a.fdyn, "run", str(sfile), "--out", str(rdir), "--force"], capture_output=True, text=True)
         if r.returncode != 0:
             sys.exit(f"{scen}: fdyn run failed:\n{r.stdout}{r.stderr}")
         c = subprocess.run([a.fdyn, "compare", str(rdir), str(ROOT / "data" / "nesc" / "reference" / ref),
                             "--title", f"{scen} vs NESC {ref}"], capture_output=True, text=True)
         if c.returncode != 0:
             sys.exit(f"{scen}: fdyn compare failed:\n{c.stdout}{c.stderr}")
-        shutil.copy(rdir / "compare.svg", figs / (scen + ".svg"))
+        if not a.check:
+            shutil.copy(rdir / "compare.svg", figs / (scen + ".svg"))
         import json
         wall = json.loads((rdir / "summary.json").read_text()).get("wall_time_s", float("nan"))
-        worst, wname = 0.0, "-"
+        worst, wname, wtol, ok = 0.0, "-", "-", True
         with open(rdir / "compare.csv") as f:
             for row in csv.DictReader(f):
-                if row["variable"] in TESTED and float(row["max_outside"]) >= worst:
+                if row["variable"] not in TESTED:
+                    continue
+                t = tolerance(tol, scen, row["variable"])
+                ok = ok and float(row["max_outside"]) <= t[0]
+                if float(row["max_outside"]) >= worst:
                     worst, wname = float(row["max_outside"]), f'{row["variable"]} {float(row["max_outside"]):.3g} {row["unit"]}'
-        summary.append(f"| {scen} | {what} | {wall:.3g} | {wname} | [svg](figures/nesc/{scen}.svg) |")
+                    wtol = f"{t[0]:g} {t[1]}"
+        if not ok:
+            failed.append(scen)
+        summary.append(f"| {scen} | {what} | {wall:.3g} | {wname} | {wtol} | {'yes' if ok else '**no**'} | [svg](figures/nesc/{scen}.svg) |")
+        own = [f"- `{v}`: {t:g} {u}: {why}" for (sc, v), (t, u, why) in tol.items() if sc == scen]
         lines += [f"## {scen}", "", what + f"; references `{ref}`.", "", (rdir / "compare.md").read_text(),
-                  f"![{scen}](figures/nesc/{scen}.svg)", ""]
-    text = "\n".join(lines[:4] + ["## Summary", ""] + summary + [""] + lines[4:])
-    (ROOT / "docs" / "nesc_results.md").write_text(text)
+                  "Tolerances (data/nesc/tolerances.csv): the defaults" + (", and:" if own else "."), ""] + own + [
+                  "", f"![{scen}](figures/nesc/{scen}.svg)", ""]
+    defaults = [f"- {v}: {t:g} {u} ({why})" for (sc, v), (t, u, why) in tol.items() if sc == "default"]
+    text = "\n".join(lines[:4] + ["## Summary", ""] + summary + [""] +
+                     ["Default tolerances (data/nesc/tolerances.csv), per variable group:", ""] + defaults + [""] + lines[4:])
+    doc = ROOT / "docs" / "nesc_results.md"
+    if a.check:
+        if not same_figures(strip_wall(doc.read_text()), strip_wall(text)):
+            sys.exit("docs/nesc_results.md is stale: run tools/nesc/make_nesc_docs.py")
+        if failed:
+            sys.exit("outside their tolerance: " + ", ".join(failed))
+        print("docs/nesc_results.md is current")
+        return
+    doc.write_text(text)
     print(f"wrote docs/nesc_results.md and {len(CASES)} figures in docs/figures/nesc/")
+    if failed:
+        sys.exit("outside their tolerance: " + ", ".join(failed))
 
 
 if __name__ == "__main__":
