@@ -27,6 +27,9 @@ void add_condition_options(CLI::App* cmd, ConditionArgs& c) {
   cmd->add_option("--sideslip", c.sideslip, "sideslip [deg] (straight flight only); default 0");
   cmd->add_option("--elevator", c.elevator,
                   "tiltrotor on the helicopter side: elevator held at this angle [deg]; default 0");
+  cmd->add_option("--lateral", c.lateral,
+                  "rigid_body: 'fixed' trims the longitudinal unknowns only (wings level, aileron and rudder 0); "
+                  "default free");
 }
 
 ConfigNode condition_node(const ConditionArgs& c) {
@@ -37,7 +40,8 @@ ConfigNode condition_node(const ConditionArgs& c) {
                          {"bank", c.bank},
                          {"heading", c.heading},
                          {"sideslip", c.sideslip},
-                         {"elevator", c.elevator}},
+                         {"elevator", c.elevator},
+                         {"lateral", c.lateral}},
                         "command line");
 }
 

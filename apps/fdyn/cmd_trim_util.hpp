@@ -15,7 +15,7 @@ namespace fdyn::cli {
 
 //! Flight-condition options; values may carry units ("220 km/h", "5 deg").
 struct ConditionArgs {
-  std::string speed, nacelle, height, climb_rate, bank, heading, sideslip, elevator;
+  std::string speed, nacelle, height, climb_rate, bank, heading, sideslip, elevator, lateral;
 };
 void add_condition_options(CLI::App* cmd, ConditionArgs& c);
 //! The options as a trim-condition mapping (the same keys, rules and units as a scenario's
