@@ -33,6 +33,7 @@
 //! moments (m_z for elevator, m_x for ailerons, m_y for rudder), as GOST 20058 requires.
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -127,15 +128,20 @@ struct LiftingSurfaceParams {
   double alpha0 = 0.0;              //!< [rad] zero-lift angle of the section
   std::array<Vec3, kMaxSurfaceStrips> strip_pos_b{};  //!< [m] strip quarter-chord points
   std::array<double, kMaxSurfaceStrips> strip_eta{};  //!< [-] signed spanwise coordinate
+  //! The strip points again as structure of arrays for the two-lane strip loop (padded to an even
+  //! count by repeating the last strip), with each strip's side (+1 right / outer, -1 left) and the
+  //! controls covering it (bit c set: control c acts on the strip).
+  std::array<double, kMaxSurfaceStrips> strip_x{}, strip_y{}, strip_z{}, strip_side{};
+  std::array<unsigned, kMaxSurfaceStrips> strip_controls{};
   StripSolutionTable strip_table;  //!< empty when strip_table_step == 0
   //! Fills the derived fields (frame, strip positions, strip table); throws InputError when
   //! inconsistent. Call again after changing any parameter.
   void finalize();
 };
 
-//! Loads a section data file (normally fdyn::load_airfoil; passed in so that this component
-//! does not depend on the airfoil-table code).
-using AirfoilFileLoader = AirfoilPtr (*)(const std::filesystem::path&);
+//! Loads a section data file (normally fdyn::load_airfoil, or a loader that reads each file once
+//! for several surfaces; passed in so that this component does not depend on the airfoil-table code).
+using AirfoilFileLoader = std::function<AirfoilPtr(const std::filesystem::path&)>;
 
 //! Reads a surface: {area, span, aspect_ratio (optional), oswald, airfoil (a file name, read
 //! with `loader`, or {model: linear, lift_slope, alpha0, stall_angle, cd0, k}), position,
@@ -176,7 +182,11 @@ struct SurfaceResult {
 //! table samples.
 StripSolution solve_strip(const LiftingSurfaceParams& p, double alpha);
 
-//! Evaluates the loads of a surface. Pure function, no allocation.
+//! Evaluates the loads of a surface. Pure function, no allocation. The strips' flow (velocity,
+//! rotor wash, angle) is computed two strips at a time (math/simd.hpp) with the operations of the
+//! scalar form, so the result is bit-identical to surface_loads_scalar() (unit test).
 SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f);
+//! The same, one strip at a time (reference form of surface_loads()).
+SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f);
 
 }  // namespace fdyn

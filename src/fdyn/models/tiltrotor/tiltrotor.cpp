@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <utility>
 
 #include "fdyn/aero/interference.hpp"
 #include "fdyn/io/table_reader.hpp"
@@ -520,9 +522,20 @@ TiltrotorParams read_tiltrotor_params(const ConfigNode& root) {
     p.gov_ki = g["ki"].non_negative();
     p.engine_lag = g["engine_lag"].positive(Dim::time);
   }
-  p.wing = read_lifting_surface(root["wing"], kSurfaceChannels, &load_airfoil);
-  p.htail = read_lifting_surface(root["horizontal_tail"], kSurfaceChannels, &load_airfoil);
-  for (const auto& f : root["vertical_tails"].items(1, 4)) p.fins.push_back(read_lifting_surface(f, kSurfaceChannels, &load_airfoil));
+  // Each section data file is read once (the tail surfaces share one; parsing is most of the loading).
+  std::vector<std::pair<std::filesystem::path, AirfoilPtr>> airfoils;
+  const AirfoilFileLoader airfoil_once = [&airfoils](const std::filesystem::path& f) {
+    std::error_code ec;
+    const std::filesystem::path key = std::filesystem::weakly_canonical(f, ec);
+    for (const auto& [k, a] : airfoils)
+      if (!ec && k == key) return a;
+    AirfoilPtr a = load_airfoil(f);
+    if (!ec) airfoils.emplace_back(key, a);
+    return a;
+  };
+  p.wing = read_lifting_surface(root["wing"], kSurfaceChannels, airfoil_once);
+  p.htail = read_lifting_surface(root["horizontal_tail"], kSurfaceChannels, airfoil_once);
+  for (const auto& f : root["vertical_tails"].items(1, 4)) p.fins.push_back(read_lifting_surface(f, kSurfaceChannels, airfoil_once));
   p.fuselage = read_fuselage(root["fuselage"]);
   {
     const ConfigNode i = root["interference"];
