@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fdyn/math/fast_trig.hpp"
+#include "fdyn/math/simd.hpp"
 
 namespace fdyn {
 
@@ -137,6 +138,16 @@ void LiftingSurfaceParams::finalize() {
     strip_eta[i] = eta;
     const double z = symmetric ? 0.5 * span * eta : span * eta;
     strip_pos_b[i] = position_b + z * z_roll;
+    strip_side[i] = eta >= 0.0 ? 1.0 : -1.0;
+    strip_controls[i] = 0;
+    for (std::size_t c = 0; c < controls.size(); ++c)
+      if (!(std::abs(eta) < controls[c].eta_inner || std::abs(eta) > controls[c].eta_outer)) strip_controls[i] |= 1u << c;
+  }
+  for (int i = 0; i < kMaxSurfaceStrips; ++i) {
+    const Vec3& q = strip_pos_b[static_cast<std::size_t>(std::min(i, strips - 1))];
+    strip_x[i] = q.x();
+    strip_y[i] = q.y();
+    strip_z[i] = q.z();
   }
   strip_table = StripSolutionTable{};
   if (!(strip_table_step >= 0.0) || strip_table_step > kMaxStripTableStep)
@@ -181,7 +192,7 @@ StripSolution solve_strip(const LiftingSurfaceParams& p, double alpha) {
   return StripSolution{sc.cl, sc.cd, sc.cm, ai};
 }
 
-SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f) {
+SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f) {
   SurfaceResult res;
   const Vec3 x_s = p.axes_b.col(0), y_s = p.axes_b.col(1), z_s = p.axes_b.col(2);
   const double strip_area = p.area / p.strips;
@@ -224,6 +235,135 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
     const Vec3 F = fx * x_s + fy * y_s;
     res.loads.force_b += F;
     res.loads.moment_b += (pos - k.cg_b).cross(F) + (qS * p.chord * st.cm) * z_s;
+    res.lift += fy;
+    cl_sum += cl;
+  }
+  res.lift_coefficient = cl_sum / p.strips;
+  return res;
+}
+
+namespace {
+using simd::vd;
+using simd::vm;
+inline vd vmax(vd a, vd b) { return simd::select(a < b, b, a); }  // std::max(a, b)
+inline vd vclamp01(vd v) {                                          // std::clamp(v, 0.0, 1.0)
+  return simd::select(v < 0.0, simd::splat(0.0), simd::select(1.0 < v, simd::splat(1.0), v));
+}
+
+//! RotorWash::weight() with the terms that do not depend on the point computed once per
+//! evaluation; weights(x, y, z) repeats its operations lane by lane (bit-identical).
+struct WashLanes {
+  bool none = true;  // weight 0 everywhere (no tube, or the wake in the disk plane)
+  bool skewed = false;
+  double hx = 0, hy = 0, hz = 0, dx = 0, dy = 0, dz = 0, nx = 0, ny = 0, nz = 0, c = 1, edge = 0, band = 1;
+  explicit WashLanes(const RotorWash& w) {
+    if (w.radius <= 0.0) return;
+    skewed = !w.disk_normal_b.isZero();
+    if (skewed) {
+      c = w.direction_b.dot(w.disk_normal_b);
+      if (c <= kMinWakeSkewCosine) return;
+    }
+    none = false;
+    hx = w.hub_b.x(), hy = w.hub_b.y(), hz = w.hub_b.z();
+    dx = w.direction_b.x(), dy = w.direction_b.y(), dz = w.direction_b.z();
+    nx = w.disk_normal_b.x(), ny = w.disk_normal_b.y(), nz = w.disk_normal_b.z();
+    band = std::max(w.blend, 1e-6) * w.radius;
+    edge = w.radius + 0.5 * band;
+  }
+  vd weights(vd px, vd py, vd pz) const {
+    const vd ex = px - hx, ey = py - hy, ez = pz - hz;
+    const vd s = skewed ? ((ex * nx + ey * ny) + ez * nz) / c : (ex * dx + ey * dy) + ez * dz;
+    const vd rx = ex - s * dx, ry = ey - s * dy, rz = ez - s * dz;
+    const vd r = simd::sqrt((rx * rx + ry * ry) + rz * rz);
+    const vd u = vclamp01((edge - r) / band);
+    return simd::select(s <= 0.0, simd::splat(0.0), u * u * (3.0 - 2.0 * u));
+  }
+};
+}  // namespace
+
+SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f) {
+  constexpr int kMaxWashes = 4;
+  if (f.wash_count > kMaxWashes) return surface_loads_scalar(p, k, f);
+  SurfaceResult res;
+  const Vec3 x_s = p.axes_b.col(0), y_s = p.axes_b.col(1), z_s = p.axes_b.col(2);
+  const double strip_area = p.area / p.strips;
+  const double piea = kPi * p.oswald * p.aspect_ratio;
+  // Per evaluation: the washes' point-independent terms and each control's angle tau * delta.
+  const WashLanes washes[kMaxWashes] = {
+      WashLanes(f.wash_count > 0 ? f.washes[0] : RotorWash{}), WashLanes(f.wash_count > 1 ? f.washes[1] : RotorWash{}),
+      WashLanes(f.wash_count > 2 ? f.washes[2] : RotorWash{}), WashLanes(f.wash_count > 3 ? f.washes[3] : RotorWash{})};
+  double control_angle[kMaxControlsPerSurface] = {};
+  unsigned active_controls = 0;
+  for (std::size_t c = 0; c < p.controls.size(); ++c) {
+    const ControlSurfaceParams& cs = p.controls[c];
+    if (cs.channel >= f.deflection_count) continue;
+    active_controls |= 1u << c;
+    control_angle[c] = cs.tau * std::clamp(f.deflections[cs.channel], -cs.max_deflection, cs.max_deflection);
+  }
+  // Pass 1, two strips per vector: local velocity, wash, in-plane speed and geometric angle.
+  const Vec3& va = k.v_air_b;
+  const Vec3& om = k.omega_b;
+  const Vec3& cg = k.cg_b;
+  double s_u[kMaxSurfaceStrips], s_wn[kMaxSurfaceStrips], s_V2[kMaxSurfaceStrips], s_V[kMaxSurfaceStrips],
+      s_alpha[kMaxSurfaceStrips], s_wash[kMaxSurfaceStrips];
+  for (int i = 0; i < p.strips; i += simd::kLanes) {
+    const vd px = simd::load(p.strip_x.data() + i), py = simd::load(p.strip_y.data() + i),
+             pz = simd::load(p.strip_z.data() + i);
+    const vd ax = px - cg.x(), ay = py - cg.y(), az = pz - cg.z();  // pos - cg
+    vd vx = va.x() + (om.y() * az - om.z() * ay);                 // v_air + omega x (pos - cg)
+    vd vy = va.y() + (om.z() * ax - om.x() * az);
+    vd vz = va.z() + (om.x() * ay - om.y() * ax);
+    vd wash_w = simd::splat(0.0);
+    for (int w = 0; w < f.wash_count; ++w) {
+      const WashLanes& wl = washes[w];
+      if (wl.none) continue;
+      const vd wt = wl.weights(px, py, pz);
+      const vm in = wt > 0.0;
+      if (!simd::any(in)) continue;
+      const Vec3& vel = f.washes[w].velocity_b;
+      vx = simd::select(in, vx - wt * vel.x(), vx);
+      vy = simd::select(in, vy - wt * vel.y(), vy);
+      vz = simd::select(in, vz - wt * vel.z(), vz);
+      wash_w = simd::select(in, vmax(wash_w, wt), wash_w);
+    }
+    const vd u = (vx * x_s.x() + vy * x_s.y()) + vz * x_s.z();
+    const vd wn = (vx * y_s.x() + vy * y_s.y()) + vz * y_s.z();
+    const vd V2 = u * u + wn * wn;
+    vd alpha = simd::atan2_fast(-wn, u) + f.alpha_shift;
+    for (std::size_t c = 0; c < p.controls.size(); ++c) {
+      if (!(active_controls >> c & 1u)) continue;
+      for (int l = 0; l < simd::kLanes; ++l)
+        if (p.strip_controls[static_cast<std::size_t>(i + l)] >> c & 1u)
+          alpha[l] += control_angle[c] * (p.controls[c].antisymmetric ? p.strip_side[static_cast<std::size_t>(i + l)] : 1.0);
+    }
+    simd::store(s_u + i, u);
+    simd::store(s_wn + i, wn);
+    simd::store(s_V2 + i, V2);
+    simd::store(s_V + i, simd::sqrt(V2));
+    simd::store(s_alpha + i, alpha);
+    simd::store(s_wash + i, wash_w);
+  }
+  // Pass 2, strip by strip: the strip solution, forces and moments, summed in strip order.
+  const double half_rho = 0.5 * k.density;
+  double cl_sum = 0.0;
+  for (int i = 0; i < p.strips; ++i) {
+    res.wash_fraction += s_wash[i] / p.strips;
+    const double V2 = s_V2[i];
+    if (V2 < 1e-12) continue;
+    const double u = s_u[i], wn = s_wn[i], V = s_V[i];
+    const double alpha = wrap_pi(s_alpha[i]);
+    const StripSolution st = p.strip_table.empty() ? solve_strip(p, alpha) : p.strip_table(alpha);
+    const double ai = st.alpha_i;
+    const double cl = st.cl;
+    const double cd = std::max(p.cxa0 + p.k_profile * cl * cl, st.cd_section) + cl * cl / piea;
+    res.max_alpha_eff = std::max(res.max_alpha_eff, std::abs(wrap_pi(alpha - ai - p.alpha0)));
+    const double qS = half_rho * V2 * strip_area * p.q_ratio;
+    const double fx = qS * (cl * (-wn) - cd * u) / V;
+    const double fy = qS * (cl * u - cd * wn) / V;
+    const Vec3 F = fx * x_s + fy * y_s;
+    const Vec3& pos = p.strip_pos_b[i];
+    res.loads.force_b += F;
+    res.loads.moment_b += (pos - cg).cross(F) + (qS * p.chord * st.cm) * z_s;
     res.lift += fy;
     cl_sum += cl;
   }
