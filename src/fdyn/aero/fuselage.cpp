@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fdyn/math/simd.hpp"
+
 namespace fdyn {
 
 double munk_k2_minus_k1(double f) {
@@ -80,18 +82,37 @@ AeroLoads fuselage_loads(const FuselageParams& p, const AirframeKinematics& k) {
   // d c / ds of the crossflow (c_y, c_z) from the rotation (s aft: x = x_nose - s):
   // v(x) = v0 + omega x (x e_x) gives dc_y/dx = omega_z, dc_z/dx = -omega_y.
   const double dcy = -k.omega_b.z(), dcz = k.omega_b.y();
+  const double pot_per_u = -rho * p.k21;                    // potential term / u
+  const double cf_per_c = -0.5 * rho * p.eta_cf * p.cdc;    // crossflow term / |c|
+  // Two stations per vector (math/simd.hpp), the operations of the scalar form lane by lane; the
+  // station loads are summed in station order afterwards (bit-identical to one station at a time).
+  using simd::vd;
+  const Vec3& va = k.v_air_b;
+  const Vec3& om = k.omega_b;
+  const double ay = p.nose_b.y() - k.cg_b.y(), az = p.nose_b.z() - k.cg_b.z();  // arm (pos - cg), y and z
+  double t_fy[kMaxFuselageStations], t_fz[kMaxFuselageStations], t_mx[kMaxFuselageStations],
+      t_my[kMaxFuselageStations], t_mz[kMaxFuselageStations];
+  for (int i = 0; i < p.stations; i += simd::kLanes) {
+    const vd ax = simd::load(p.x.data() + i) - k.cg_b.x();
+    const vd u = simd::splat(va.x() + (om.y() * az - om.z() * ay));  // v_air + omega x (pos - cg)
+    const vd cy = va.y() + (om.z() * ax - om.x() * az);
+    const vd cz = va.z() + (om.x() * ay - om.y() * ax);
+    const vd c = simd::sqrt(cy * cy + cz * cz);  // (hypot is slow; no overflow risk at airspeeds)
+    const vd pot = pot_per_u * u;
+    const vd cf = cf_per_c * c;
+    const vd dAds = simd::load(p.dAds.data() + i), A = simd::load(p.A.data() + i), dx = simd::load(p.dx.data() + i);
+    const vd fy = pot * (dAds * cy + A * dcy) + cf * simd::load(p.w.data() + i) * cy;
+    const vd fz = pot * (dAds * cz + A * dcz) + cf * simd::load(p.h.data() + i) * cz;
+    const vd Fy = fy * dx, Fz = fz * dx, Fx = simd::splat(0.0);
+    simd::store(t_fy + i, Fy);
+    simd::store(t_fz + i, Fz);
+    simd::store(t_mx + i, ay * Fz - az * Fy);  // (pos - cg) x F
+    simd::store(t_my + i, az * Fx - ax * Fz);
+    simd::store(t_mz + i, ax * Fy - ay * Fx);
+  }
   for (int i = 0; i < p.stations; ++i) {
-    const Vec3 pos(p.x[i], p.nose_b.y(), p.nose_b.z());
-    const Vec3 v = k.point_velocity(pos);
-    const double u = v.x(), cy = v.y(), cz = v.z();
-    const double c = std::sqrt(cy * cy + cz * cz);  // (hypot is slow; no overflow risk at airspeeds)
-    const double pot = -rho * p.k21 * u;
-    const double cf = -0.5 * rho * p.eta_cf * p.cdc * c;
-    const double fy = pot * (p.dAds[i] * cy + p.A[i] * dcy) + cf * p.w[i] * cy;
-    const double fz = pot * (p.dAds[i] * cz + p.A[i] * dcz) + cf * p.h[i] * cz;
-    const Vec3 F(0.0, fy * p.dx[i], fz * p.dx[i]);
-    out.force_b += F;
-    out.moment_b += (pos - k.cg_b).cross(F);
+    out.force_b += Vec3(0.0, t_fy[i], t_fz[i]);
+    out.moment_b += Vec3(t_mx[i], t_my[i], t_mz[i]);
   }
   const Vec3 vc = k.point_velocity(p.nose_b);
   const Vec3 Fx(-0.5 * rho * p.cx0 * p.frontal_area * vc.norm() * vc.x(), 0.0, 0.0);
