@@ -63,6 +63,17 @@ void check_response_against_differences(const RotorModel& m) {
       EXPECT_NEAR((dp.beta_dot[k] - dm.beta_dot[k]) / (2 * h), r.flap(k, c), 1e-7 * (1.0 + std::abs(r.flap(k, c))))
           << "flap " << k << " col " << c;
   }
+  // evaluate() with the response requested fills the same matrices (shared blade kinematics) and
+  // leaves its own results unchanged: bit-identical.
+  RotorAccelerationResponse r2;
+  RotorState d1, d2;
+  RotorLoads l1, l2;
+  m.evaluate(x, in0, d1, l1);
+  m.evaluate(x, in0, d2, l2, &r2);
+  EXPECT_TRUE(r2.load == r.load);
+  EXPECT_TRUE(r2.flap == r.flap);
+  EXPECT_TRUE(l2.force_s == l1.force_s && l2.moment_s == l1.moment_s && l2.torque == l1.torque);
+  for (int k = 0; k < m.n_flap(); ++k) EXPECT_EQ(d2.beta_dot[k], d1.beta_dot[k]);
 }
 
 TEST(HubAcceleration, RotorResponseIsTheExactDerivativeIndividualBlades) {

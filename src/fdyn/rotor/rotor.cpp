@@ -415,13 +415,23 @@ void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double b
   out = r;
 }
 
-void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState& xdot, RotorLoads& L) const {
+void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState& xdot, RotorLoads& L,
+                          RotorAccelerationResponse* accel) const {
   xdot = RotorState{};
   L = RotorLoads{};
   const double W = in.omega;
   if (!(W > 0.0) || !(in.density >= 0.0)) {
     // Stopped rotor: no aerodynamic model; flapping held.
+    if (accel) acceleration_response(x, in, *accel);
     return;
+  }
+  // The acceleration response of the individual blades is filled in the blade loop below.
+  const bool accel_blades = accel && p_.options.load_form == LoadForm::individual_blades;
+  if (accel_blades) {
+    accel->load.setZero();
+    accel->flap.setZero();
+  } else if (accel) {
+    acceleration_response(x, in, *accel);
   }
   const int N = p_.n_blades;
   const double s = p_.sense, R = p_.radius, e = p_.hinge_offset, vtip = W * R;
@@ -545,6 +555,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       tr.sp = sa * blade_cos_[k] + ca * blade_sin_[k];
       tr.cb = std::cos(x.beta[k]);
       tr.sb = std::sin(x.beta[k]);
+      if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, *accel);
       BladeResult br{};
       blade_loads(in, tr, x.beta[k], x.beta_dot[k], fld, br);
       evals += n_el_;

@@ -208,7 +208,10 @@ class RotorModel {
   RotorState initial_state(const RotorInput& in) const;
 
   //! State derivatives (d beta/dt, d beta_dot/dt, d inflow/dt) and hub loads. Never allocates.
-  void evaluate(const RotorState& x, const RotorInput& in, RotorState& xdot, RotorLoads& loads) const;
+  //! With `accel` set, also acceleration_response() of the same state and input (sharing the
+  //! blades' kinematics: cheaper than the two calls).
+  void evaluate(const RotorState& x, const RotorInput& in, RotorState& xdot, RotorLoads& loads,
+                RotorAccelerationResponse* accel = nullptr) const;
   //! The exact linear dependence of evaluate()'s hub loads and flap accelerations on
   //! in.omega_dot_s and in.specific_force_s (evaluate() is affine in them; no aerodynamics here,
   //! cheap). A vehicle uses it to solve the rotor/body acceleration coupling without iterating.
@@ -236,6 +239,13 @@ class RotorModel {
     double cp, sp, cb, sb;  //!< cos/sin of the azimuth and of the flap angle
   };
   static constexpr int kMaxAzimuth = 360;  //!< n_azimuth limit (stack arrays of the revolution average)
+  struct AccelStation {  //!< one blade station's terms of acceleration_response()
+    double er[3], n[3], dG[6], dQ[6];
+  };
+  AccelStation accel_station(double cp, double sp, double cb, double sb) const;
+  void accel_add_load(const AccelStation& st, const double* dbdd, double wgt, RotorAccelerationResponse& r) const;
+  //! Individual blade k at azimuth cos/sin cp, sp and flap cos/sin cb, sb into r.
+  void accel_blade(double cp, double sp, double cb, double sb, int k, RotorAccelerationResponse& r) const;
   void init(bool build_lookup = true);
   void blade_loads(const RotorInput& in, const BladeTrig& trig, double beta, double beta_dot,
                    const InflowField& inflow, BladeResult& out) const;

@@ -9,67 +9,94 @@
 
 namespace fdyn {
 
-void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in, RotorAccelerationResponse& r) const {
-  using Row6 = Eigen::Matrix<double, 1, 6>;
-  const int N = p_.n_blades;
-  const double s = p_.sense, e = p_.hinge_offset;
+// Columns: [omega_dot_s (3), specific_force_s (3)]. Per blade station, with the same kinematics as
+// evaluate(): G = -s wdot_x sin psi - wdot_z cos psi (+ terms in omega, not acceleration),
+// f_n = f . n, beta_ddot = (... - S_beta f_n - I_beta_a G) / I_beta, hub shear -(S_beta beta_ddot
+// + int m r dr G) n, hinge moment e e_r x shear. Written out component by component (the operations
+// of the former vector form, in the same order: the same results, a quarter of the instructions).
+RotorModel::AccelStation RotorModel::accel_station(double cp, double sp, double cb, double sb) const {
+  const double s = p_.sense;
   const BladeInertia& I = inertia_;
+  AccelStation st;
+  st.er[0] = -cp;
+  st.er[1] = 0.0;
+  st.er[2] = s * sp;
+  for (int j = 0; j < 3; ++j) st.n[j] = -sb * st.er[j] + cb * (j == 1 ? 1.0 : 0.0);  // -sb e_r + cb e_y
+  const double dG[6] = {-s * sp, 0.0, -cp, 0.0, 0.0, 0.0};
+  const double dfn[6] = {0.0, 0.0, 0.0, st.n[0], st.n[1], st.n[2]};
+  for (int c = 0; c < 6; ++c) {
+    st.dG[c] = dG[c];
+    st.dQ[c] = -(I.s_beta * dfn[c] + I.i_beta_a * dG[c]) / I.i_beta;
+  }
+  return st;
+}
+
+void RotorModel::accel_add_load(const AccelStation& st, const double* dbdd, double wgt,
+                                RotorAccelerationResponse& r) const {
+  const BladeInertia& I = inertia_;
+  const double e = p_.hinge_offset;
   const double sa_axis = I.s_beta + e * I.mass;  // int m r dr (as in evaluate)
+  const double we = wgt * e;
+  for (int c = 0; c < 6; ++c) {
+    const double g = I.s_beta * dbdd[c] + sa_axis * st.dG[c];
+    const double d0 = -st.n[0] * g, d1 = -st.n[1] * g, d2 = -st.n[2] * g;  // shear column c
+    r.load(0, c) += wgt * d0;
+    r.load(1, c) += wgt * d1;
+    r.load(2, c) += wgt * d2;
+    r.load(3, c) += we * (st.er[1] * d2 - st.er[2] * d1);  // e e_r x shear
+    r.load(4, c) += we * (st.er[2] * d0 - st.er[0] * d2);
+    r.load(5, c) += we * (st.er[0] * d1 - st.er[1] * d0);
+  }
+}
+
+void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in, RotorAccelerationResponse& r) const {
+  const int N = p_.n_blades;
   r.load.setZero();
   r.flap.setZero();
-  // Columns: [omega_dot_s (3), specific_force_s (3)]. Per blade station, with the same kinematics as
-  // evaluate(): G = -s wdot_x sin psi - wdot_z cos psi (+ terms in omega, not acceleration),
-  // f_n = f . n, beta_ddot = (... - S_beta f_n - I_beta_a G) / I_beta, hub shear -(S_beta beta_ddot
-  // + int m r dr G) n, hinge moment e e_r x shear.
-  struct Station {
-    Vec3 er, n;
-    Row6 dG, dQ;
-  };
-  auto station = [&](double cp, double sp, double beta) {
-    Station st;
-    const double cb = std::cos(beta), sb = std::sin(beta);
-    st.er = Vec3(-cp, 0.0, s * sp);
-    st.n = -sb * st.er + cb * Vec3::UnitY();
-    st.dG << -s * sp, 0.0, -cp, 0.0, 0.0, 0.0;
-    Row6 dfn;
-    dfn << 0.0, 0.0, 0.0, st.n.x(), st.n.y(), st.n.z();
-    st.dQ = -(I.s_beta * dfn + I.i_beta_a * st.dG) / I.i_beta;
-    return st;
-  };
-  auto add_load = [&](const Station& st, const Row6& dbdd, double wgt) {
-    const Eigen::Matrix<double, 3, 6> dF = -st.n * (I.s_beta * dbdd + sa_axis * st.dG);
-    r.load.topRows<3>() += wgt * dF;
-    for (int c = 0; c < 6; ++c) r.load.block<3, 1>(3, c) += wgt * e * st.er.cross(Vec3(dF.col(c)));
-  };
   if (p_.options.load_form == LoadForm::individual_blades) {
     const double ca = std::cos(in.azimuth), sa = std::sin(in.azimuth);
     for (int k = 0; k < N; ++k) {
       const double cp = ca * blade_cos_[k] - sa * blade_sin_[k];
       const double sp = sa * blade_cos_[k] + ca * blade_sin_[k];
-      const Station st = station(cp, sp, x.beta[k]);
-      r.flap.row(k) = st.dQ;
-      add_load(st, st.dQ, 1.0);
+      accel_blade(cp, sp, std::cos(x.beta[k]), std::sin(x.beta[k]), k, r);
     }
   } else {
     const int Np = p_.options.n_azimuth;
-    Row6 q0 = Row6::Zero(), qc = Row6::Zero(), qs = Row6::Zero();
-    for (int j = 0; j < Np; ++j) {
+    double q0[6] = {}, qc[6] = {}, qs[6] = {};
+    auto station = [&](int j) {
       const double cp = station_cos_[j], sp = station_sin_[j];
-      const Station st = station(cp, sp, x.beta[0] + x.beta[1] * cp + x.beta[2] * sp);
-      q0 += st.dQ / Np;
-      qc += 2.0 * st.dQ * cp / Np;
-      qs += 2.0 * st.dQ * sp / Np;
+      const double beta = x.beta[0] + x.beta[1] * cp + x.beta[2] * sp;
+      return accel_station(cp, sp, std::cos(beta), std::sin(beta));
+    };
+    for (int j = 0; j < Np; ++j) {
+      const AccelStation st = station(j);
+      const double cp = station_cos_[j], sp = station_sin_[j];
+      for (int c = 0; c < 6; ++c) {
+        q0[c] += st.dQ[c] / Np;
+        qc[c] += 2.0 * st.dQ[c] * cp / Np;
+        qs[c] += 2.0 * st.dQ[c] * sp / Np;
+      }
     }
-    r.flap.row(0) = q0;
-    r.flap.row(1) = qc;
-    r.flap.row(2) = qs;
+    for (int c = 0; c < 6; ++c) {
+      r.flap(0, c) = q0[c];
+      r.flap(1, c) = qc[c];
+      r.flap(2, c) = qs[c];
+    }
     const double wgt = static_cast<double>(N) / Np;
     for (int j = 0; j < Np; ++j) {
+      const AccelStation st = station(j);
       const double cp = station_cos_[j], sp = station_sin_[j];
-      const Station st = station(cp, sp, x.beta[0] + x.beta[1] * cp + x.beta[2] * sp);
-      add_load(st, q0 + qc * cp + qs * sp, wgt);
+      double dbdd[6];
+      for (int c = 0; c < 6; ++c) dbdd[c] = q0[c] + qc[c] * cp + qs[c] * sp;
+      accel_add_load(st, dbdd, wgt, r);
     }
   }
+}
+
+void RotorModel::accel_blade(double cp, double sp, double cb, double sb, int k, RotorAccelerationResponse& r) const {
+  const AccelStation st = accel_station(cp, sp, cb, sb);
+  for (int c = 0; c < 6; ++c) r.flap(k, c) = st.dQ[c];
+  accel_add_load(st, st.dQ, 1.0, r);
 }
 
 }  // namespace fdyn
