@@ -8,6 +8,7 @@
 
 #include "fdyn/aero/interference.hpp"
 #include "fdyn/io/table_reader.hpp"
+#include "fdyn/math/small_lu.hpp"
 
 namespace fdyn {
 
@@ -25,6 +26,14 @@ Mat3 point_inertia(double m, const Vec3& r) { return m * (r.squaredNorm() * Mat3
 
 TiltrotorVehicle::TiltrotorVehicle(TiltrotorParams p) : p_(std::move(p)) {
   n_rotor_ = p_.rotor[0]->state_size();
+  const Vec3 a0(1.0, 0.0, 0.0);
+  for (int side = 0; side < 2; ++side) {
+    const double s = side == 0 ? -1.0 : 1.0;
+    const Vec3 pivot(p_.pivot_right_b.x(), p_.pivot_right_b.y(), s * p_.pivot_right_b.z());
+    nacelle_r0_[side] = pivot + p_.nacelle_cg_arm * a0;
+    nacelle_point0_[side] = point_inertia(p_.nacelle_mass, nacelle_r0_[side]);
+  }
+  nacelle_own0_ = p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a0 * a0.transpose();
   for (const auto& [n, u] : rigid_body_state_names()) states_.push_back({n, u});
   states_.push_back({"delta_nacelle", "rad", "nacelle angle (90 deg helicopter, 0 airplane)"});
   states_.push_back({"rotor_speed", "rad/s", "rotor speed (both rotors)"});
@@ -61,15 +70,15 @@ void TiltrotorVehicle::mass_at(double delta, Vec3& cg_b, Mat3& J) const {
   // Structural origin = CG at delta = 0, where J = inertia_airplane ([paper]).
   Vec3 shift = Vec3::Zero();
   Mat3 JO = p_.inertia_airplane;  // about the structural origin, updated for the moving nacelles
+  const Vec3 a(std::cos(delta), std::sin(delta), 0.0);
+  // The nacelle's own inertia is the same on both sides; the delta = 0 terms are constants.
+  const Mat3 In = p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a * a.transpose();
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? -1.0 : 1.0;
     const Vec3 pivot(p_.pivot_right_b.x(), p_.pivot_right_b.y(), s * p_.pivot_right_b.z());
-    const Vec3 a(std::cos(delta), std::sin(delta), 0.0), a0(1.0, 0.0, 0.0);
-    const Vec3 r = pivot + p_.nacelle_cg_arm * a, r0 = pivot + p_.nacelle_cg_arm * a0;
-    shift += p_.nacelle_mass * (r - r0);
-    const Mat3 In = p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a * a.transpose();
-    const Mat3 In0 = p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a0 * a0.transpose();
-    JO += point_inertia(p_.nacelle_mass, r) - point_inertia(p_.nacelle_mass, r0) + In - In0;
+    const Vec3 r = pivot + p_.nacelle_cg_arm * a;
+    shift += p_.nacelle_mass * (r - nacelle_r0_[side]);
+    JO += point_inertia(p_.nacelle_mass, r) - nacelle_point0_[side] + In - nacelle_own0_;
   }
   cg_b = shift / p_.mass;
   J = JO - point_inertia(p_.mass, cg_b);
@@ -158,8 +167,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     in.speed_of_sound = atm.speed_of_sound;
     RotorState rs;
     rm.unpack(x.data() + tr::kRotorStart + i * n_rotor_, rs);
-    rm.evaluate(rs, in, rsdot[i], e.rotor[i]);
-    if (p_.hub_acceleration) rm.acceleration_response(rs, in, e.accel_response[i]);
+    rm.evaluate(rs, in, rsdot[i], e.rotor[i], p_.hub_acceleration ? &e.accel_response[i] : nullptr);
     // Slipstream for the wing (paper Fig. 6): vector sum of the free stream and the induced flow.
     const Vec3 axis_b = pose.C_bs.col(1);
     const double v_i = e.rotor[i].lambda_i * in.omega * rm.params().radius;
@@ -273,7 +281,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     Vec6 rhs;
     rhs.head<3>() = e.force_b;
     rhs.tail<3>() = e.moment_b - w.cross(J * w) - e.mp.inertia_rate * w;
-    const Vec6 y = (D - K).partialPivLu().solve(rhs);
+    const Vec6 y = lu_solve<6>(D - K, rhs);  // = (D - K).partialPivLu().solve(rhs), bit-identical
     e.specific_force_b = y.head<3>();
     e.omega_dot_b = y.tail<3>();
     for (int i = 0; i < 2; ++i) {

@@ -1,0 +1,70 @@
+#pragma once
+//! Solution of a small dense linear system A x = b (fixed size N <= 8) by LU decomposition with
+//! partial pivoting, written out for the compiler to unroll. It performs Eigen 3.4's
+//! PartialPivLU<Matrix<double, N, N>>::solve() operations in the same order (pivot search, row swaps,
+//! column scaling by division, rank-1 updates, unit-lower then upper triangular solves with Eigen's
+//! pairwise sums), so the result is bit-identical to it (unit test), at a fraction of the
+//! instructions (no dynamic-size kernels, no norm estimate). A zero pivot gives inf/NaN, as Eigen.
+//! Pure function, no allocation.
+#include <cmath>
+#include <utility>
+
+#include "fdyn/math/types.hpp"
+
+namespace fdyn {
+
+namespace small_lu_detail {
+//! Sum of t[lo..lo+len) in Eigen's order for an unvectorised fixed-size reduction: split in halves
+//! (first half len/2), recursively.
+inline double pairwise_sum(const double* t, int len) {
+  if (len == 1) return t[0];
+  const int h = len / 2;
+  return pairwise_sum(t, h) + pairwise_sum(t + h, len - h);
+}
+}  // namespace small_lu_detail
+
+template <int N>
+Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& b) {
+  static_assert(N >= 2 && N <= 8, "lu_solve: 2 <= N <= 8");
+  double a[N][N];  // a[row][col]
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) a[r][c] = A(r, c);
+  int perm[N];
+  for (int i = 0; i < N; ++i) perm[i] = i;
+  for (int k = 0; k < N - 1; ++k) {
+    int p = k;
+    double big = std::abs(a[k][k]);
+    for (int r = k + 1; r < N; ++r)
+      if (std::abs(a[r][k]) > big) big = std::abs(a[r][k]), p = r;
+    if (big != 0.0) {
+      if (p != k) {
+        for (int c = 0; c < N; ++c) std::swap(a[k][c], a[p][c]);
+        std::swap(perm[k], perm[p]);
+      }
+      const double piv = a[k][k];
+      for (int r = k + 1; r < N; ++r) a[r][k] /= piv;
+    }
+    for (int c = k + 1; c < N; ++c)
+      for (int r = k + 1; r < N; ++r) a[r][c] -= a[k][c] * a[r][k];
+  }
+  double x[N];
+  for (int i = 0; i < N; ++i) x[i] = b(perm[i]);
+  double t[N];
+  for (int i = 1; i < N; ++i) {  // unit lower: x_i -= sum_{j<i} L_ij x_j
+    for (int j = 0; j < i; ++j) t[j] = a[i][j] * x[j];
+    x[i] -= small_lu_detail::pairwise_sum(t, i);
+  }
+  for (int i = N - 1; i >= 0; --i) {  // upper: x_i = (x_i - sum_{j>i} U_ij x_j) / U_ii
+    const int len = N - 1 - i;
+    if (len > 0) {
+      for (int j = 0; j < len; ++j) t[j] = a[i][i + 1 + j] * x[i + 1 + j];
+      x[i] -= small_lu_detail::pairwise_sum(t, len);
+    }
+    x[i] /= a[i][i];
+  }
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) out(i) = x[i];
+  return out;
+}
+
+}  // namespace fdyn

@@ -1,0 +1,51 @@
+//! Unit tests of the small dense solver (src/fdyn/math/small_lu.hpp).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+#include "fdyn/math/small_lu.hpp"
+
+namespace fdyn {
+namespace {
+
+// Reference: Eigen's PartialPivLU, whose operations lu_solve repeats in the same order: the solutions
+// are bit-identical (EXPECT_EQ on doubles) over random well- and badly-scaled 6x6 and 3x3 systems,
+// and the residual of the solution is at round-off (1e-12 relative) as a check of the solve itself.
+template <int N>
+void check_against_eigen(int trials) {
+  using M = Eigen::Matrix<double, N, N>;
+  using V = Eigen::Matrix<double, N, 1>;
+  std::uint64_t state = 777;
+  auto uni = [&] {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return -1.0 + 2.0 * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int t = 0; t < trials; ++t) {
+    M A;
+    V b;
+    const double scale = t % 2 ? 1e4 : 1.0;
+    for (int r = 0; r < N; ++r) {
+      b(r) = 100.0 * uni();
+      for (int c = 0; c < N; ++c) A(r, c) = scale * uni() + (r == c ? (t % 3) * 5.0 : 0.0);
+    }
+    const V x = lu_solve<N>(A, b), ref = A.partialPivLu().solve(b);
+    for (int r = 0; r < N; ++r) ASSERT_EQ(x(r), ref(r)) << "trial " << t << " row " << r;
+    EXPECT_LE((A * x - b).norm(), 1e-12 * (A.norm() * x.norm() + b.norm()));
+  }
+}
+
+TEST(SmallLu, SixBySixEqualsEigenPartialPivLu) { check_against_eigen<6>(20000); }
+TEST(SmallLu, ThreeByThreeEqualsEigenPartialPivLu) { check_against_eigen<3>(20000); }
+
+TEST(SmallLu, PivotsOnTheLargestEntry) {
+  // A zero leading entry needs the row swap; exact solution (1, 2, 3).
+  Eigen::Matrix3d A;
+  A << 0.0, 1.0, 2.0, 1.0, 0.0, 1.0, 2.0, 1.0, 0.0;
+  const Eigen::Vector3d x = lu_solve<3>(A, Eigen::Vector3d(8.0, 4.0, 4.0));
+  EXPECT_NEAR(x(0), 1.0, 1e-15);
+  EXPECT_NEAR(x(1), 2.0, 1e-15);
+  EXPECT_NEAR(x(2), 3.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace fdyn
