@@ -31,6 +31,7 @@ Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const
     for (int c = 0; c < N; ++c) a[r][c] = A(r, c);
   int perm[N];
   for (int i = 0; i < N; ++i) perm[i] = i;
+#pragma GCC unroll 8
   for (int k = 0; k < N - 1; ++k) {
     int p = k;
     double big = std::abs(a[k][k]);
@@ -44,7 +45,9 @@ Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const
       const double piv = a[k][k];
       for (int r = k + 1; r < N; ++r) a[r][k] /= piv;
     }
+#pragma GCC unroll 8
     for (int c = k + 1; c < N; ++c)
+#pragma GCC unroll 8
       for (int r = k + 1; r < N; ++r) a[r][c] -= a[k][c] * a[r][k];
   }
   double x[N];
