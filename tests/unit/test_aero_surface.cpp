@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "fdyn/aero/airfoil.hpp"
 #include "fdyn/aero/interference.hpp"
@@ -232,6 +233,53 @@ TEST(AeroSurface, RotorWashSeenByStripsUnderTheRotor) {
   const auto base = surface_loads(p, flow(60, deg2rad(3)), {});
   const auto washed = surface_loads(p, flow(60, deg2rad(3)), f);
   EXPECT_GT(washed.loads.force_b.y(), base.loads.force_b.y());
+}
+
+// The two-strip vector form of surface_loads() repeats the scalar form's operations lane by lane:
+// bit-identical results (reference: surface_loads_scalar) over random flows, body rates, rotor washes
+// (skewed, plain and absent), control deflections, odd and even strip counts, one-sided surfaces.
+TEST(AeroSurface, VectorisedStripsEqualTheScalarForm) {
+  std::uint64_t state = 12345;
+  auto uni = [&](double a, double b) {  // xorshift: deterministic, no library dependence
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return a + (b - a) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int strips : {3, 4, 7, 12}) {
+    LiftingSurfaceParams p = wing(strips % 2 ? strips + 1 : strips);
+    if (strips % 2) {  // one-sided (fin-like) surface with an odd strip count
+      p.symmetric = false;
+      p.strips = strips;
+      p.dihedral = deg2rad(-90.0);
+      p.finalize();
+    }
+    for (int trial = 0; trial < 300; ++trial) {
+      AirframeKinematics k = flow(uni(0.0, 80.0), uni(-kPi, kPi), uni(-0.5, 0.5));
+      k.omega_b = Vec3(uni(-1, 1), uni(-1, 1), uni(-1, 1));
+      k.cg_b = Vec3(uni(-0.3, 0.3), uni(-0.3, 0.3), 0.0);
+      RotorWash w[2];
+      for (int i = 0; i < 2; ++i) {
+        w[i].hub_b = Vec3(uni(-1, 3), uni(0, 2), (i == 0 ? -1 : 1) * uni(3, 5));
+        w[i].direction_b = Vec3(uni(-1, 0), uni(-1, 0.2), uni(-0.2, 0.2)).normalized();
+        w[i].radius = uni(1.5, 3.5);
+        w[i].velocity_b = Vec3(uni(-15, 0), uni(-15, 0), uni(-1, 1));
+        if (trial % 3 != 0) w[i].disk_normal_b = Vec3(uni(-1, 0), uni(-1, 0), 0.0).normalized();
+      }
+      const double defl[3] = {uni(-0.6, 0.6), uni(-0.6, 0.6), uni(-0.6, 0.6)};
+      SurfaceFlow f;
+      f.washes = trial % 4 == 0 ? nullptr : w;
+      f.wash_count = trial % 4 == 0 ? 0 : 2;
+      f.deflections = defl;
+      f.deflection_count = 3;
+      f.alpha_shift = uni(-0.1, 0.1);
+      const SurfaceResult a = surface_loads(p, k, f), b = surface_loads_scalar(p, k, f);
+      ASSERT_TRUE(a.loads.force_b == b.loads.force_b && a.loads.moment_b == b.loads.moment_b)
+          << "strips " << strips << " trial " << trial;
+      ASSERT_EQ(a.lift_coefficient, b.lift_coefficient);
+      ASSERT_EQ(a.max_alpha_eff, b.max_alpha_eff);
+      ASSERT_EQ(a.lift, b.lift);
+      ASSERT_EQ(a.wash_fraction, b.wash_fraction);
+    }
+  }
 }
 
 TEST(AeroInterference, DatcomDownwashAndSidewash) {
