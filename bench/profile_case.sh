@@ -3,6 +3,9 @@
 # (default: tiltrotor case 5), split into start-up, the run loop, the rotors, the airframe and the
 # output files, with the rotor's element evaluations per simulated second and instructions per
 # element. Needs valgrind. Usage: bench/profile_case.sh [SCENARIO] [OUTPUT_FILE]
+# To analyse a saved profile instead of running one: PROFILE_CALLGRIND=<callgrind.out>
+# PROFILE_RUN_DIR=<its run folder (summary.json)> PROFILE_COMMIT=<commit it was built from>.
+# KEEP_PROFILE=<folder> keeps this run's callgrind output and run folder there.
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 scen=${1:-$repo/data/scenarios/tiltrotor_case5_hover_climb.yaml}
@@ -10,9 +13,16 @@ out_file=${2:-}
 fdyn=$repo/${BUILD_DIR:-build}/fdyn
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" "$fdyn" run -q "$scen" -o "$work/run" >/dev/null 2>&1
+commit=${PROFILE_COMMIT:-$(git -C "$repo" rev-parse --short HEAD)}
+if [[ -n ${PROFILE_CALLGRIND:-} ]]; then
+  cp "$PROFILE_CALLGRIND" "$work/cg.out"
+  mkdir -p "$work/run" && cp "${PROFILE_RUN_DIR:?PROFILE_RUN_DIR needed with PROFILE_CALLGRIND}/summary.json" "$work/run/"
+else
+  valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" "$fdyn" run -q "$scen" -o "$work/run" >/dev/null 2>&1
+  if [[ -n ${KEEP_PROFILE:-} ]]; then mkdir -p "$KEEP_PROFILE" && cp -r "$work/cg.out" "$work/run" "$KEEP_PROFILE/"; fi
+fi
 callgrind_annotate --inclusive=yes "$work/cg.out" >"$work/incl.txt" 2>/dev/null
-python3 - "$work/incl.txt" "$work/run/summary.json" "$scen" "$(git -C "$repo" rev-parse --short HEAD)" <<'EOF' | tee "${out_file:-/dev/null}"
+python3 - "$work/incl.txt" "$work/run/summary.json" "$scen" "$commit" <<'EOF' | tee "${out_file:-/dev/null}"
 import json, re, sys
 incl, summ, scen, commit = sys.argv[1:5]
 rows = {}
@@ -27,10 +37,17 @@ def get(pat):
     return max([n for k, n in rows.items() if re.search(pat, k)] or [0])
 s = json.load(open(summ))
 sim = s['simulated_time_s']; nd = s['derivative_evaluations']
+# The rotors: RotorModel::evaluate plus the hub acceleration response (a call of its own, or filled
+# inside evaluate through accel_blade).
+rotor_eval = get(r'fdyn::RotorModel::evaluate\(fdyn::RotorState const&, fdyn::RotorInput const&, fdyn::RotorState&, fdyn::RotorLoads&(, fdyn::RotorAccelerationResponse\*)?\) const \[')
+accel_nested = get(r'RotorModel::accel_blade')
+accel_own = get(r'RotorModel::acceleration_response\(fdyn::RotorState const&, fdyn::RotorInput const&, fdyn::RotorAccelerationResponse&\) const \[')
 parts = [('whole process', total),
          ('run loop (simulate)', get(r'fdyn::simulate\(')),
-         ('  rotors (RotorModel::evaluate)', get(r'fdyn::RotorModel::evaluate\(fdyn::RotorState const&, fdyn::RotorInput const&, fdyn::RotorState&, fdyn::RotorLoads&\) const \[')),
+         ('  rotors (evaluation and acceleration response)', rotor_eval + (0 if accel_nested else accel_own)),
          ('    blade elements (blade_loads)', get(r'RotorModel::blade_loads')),
+         ('    hub acceleration response', accel_nested or accel_own),
+         ('  rotor/body acceleration coupling solve', get(r'fdyn::lu_solve<6>|PartialPivLU<Eigen::Matrix<double, 6, 6, 0, 6, 6> >::compute')),
          ('  wing and tail strips (surface_loads)', get(r'fdyn::surface_loads\(')),
          ('  fuselage', get(r'fdyn::fuselage_loads\(')),
          ('output files (write_run_files)', get(r'write_run_files')),
@@ -42,6 +59,7 @@ print()
 print(f"| part | instructions [M] | share |")
 print(f"|---|---|---|")
 for name, n in parts:
+    if n == 0: continue  # (inlined: no function of its own in this build)
     print(f"| {name.strip()} | {n/1e6:.0f} | {100*n/total:.1f} % |")
 elements = nd * 2 * 3 * 10   # 2 rotors x 3 blades x 10 Gauss points per derivative
 print()
