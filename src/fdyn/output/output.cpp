@@ -14,7 +14,6 @@
 #include <sstream>
 
 #include "fdyn/io/errors.hpp"
-#include "fdyn/output/number_format.hpp"
 
 namespace fdyn {
 
@@ -285,18 +284,14 @@ void write_file_atomic(const fs::path& path, const std::string& text) {
 void write_history_csv(std::ostream& os, const History& h) {
   for (std::size_t c = 0; c < h.cols(); ++c) os << (c ? "," : "") << h.columns[c].column();
   os << "\n";
-  char buf[40];
+  char buf[32];
   for (std::size_t r = 0; r < h.rows(); ++r) {
     for (std::size_t c = 0; c < h.cols(); ++c) {
       const double v = h.at(r, c) == 0.0 ? 0.0 : h.at(r, c);  // no "-0" in files
-      // Exactly printf's "%.10g" (C locale), from the shortest digits (output/number_format.hpp).
-      const int len = format_general(v, 10, buf + 1);
-      if (c) {
-        buf[0] = ',';
-        os.write(buf, len + 1);
-      } else {
-        os.write(buf + 1, len);
-      }
+      // std::to_chars with a precision formats exactly as printf's "%.10g" (C locale), several times faster.
+      const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+      if (c) os << ',';
+      os.write(buf, res.ptr - buf);
     }
     os << "\n";
   }

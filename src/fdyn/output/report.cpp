@@ -1,8 +1,6 @@
 #include "fdyn/build_info.hpp"
 #include "fdyn/output/report.hpp"
 
-#include "fdyn/output/number_format.hpp"
-
 #include <unistd.h>
 
 #include <charconv>
@@ -32,8 +30,9 @@ void append_number(std::string& out, double v) {
     return;
   }
   char buf[32];
-  // Exactly printf's "%.7g" (C locale), from the shortest digits (output/number_format.hpp).
-  out.append(buf, static_cast<std::size_t>(format_general(v, 7, buf)));
+  // std::to_chars with a precision formats exactly as printf's "%.7g" (C locale), several times faster.
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 7);
+  out.append(buf, res.ptr);
 }
 
 void append_run(std::string& out, const ReportRun& r, std::size_t max_points) {
