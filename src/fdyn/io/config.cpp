@@ -110,19 +110,6 @@ class DocumentCounter : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
-//! A YAML stream holds a second document only after a line that starts with a document marker
-//! ('---', '...'), a directive ('%') or a byte order mark; without one the document count (a second
-//! full parse) is skipped.
-bool may_hold_second_document(const std::string& text) {
-  for (std::size_t i = 0;;) {
-    const std::string_view line = std::string_view(text).substr(i, 3);
-    if (line == "---" || line == "..." || line.starts_with('%') || line == "\xEF\xBB\xBF") return true;
-    i = text.find('\n', i);
-    if (i == std::string::npos) return false;
-    ++i;
-  }
-}
-
 YAML::Node parse_one_document(const std::string& text, const std::string& origin) {
   YAML::Node root;
   DocumentCounter counter;
@@ -130,11 +117,9 @@ YAML::Node parse_one_document(const std::string& text, const std::string& origin
     root = YAML::Load(text);
     // A second document ('---'): at most two passes of the event parser. yaml-cpp's LoadAll
     // never returns on some malformed input (e.g. ",]"); a bounded count always does.
-    if (may_hold_second_document(text)) {
-      std::istringstream in(text);
-      YAML::Parser parser(in);
-      for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
-      }
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
     }
   } catch (const YAML::Exception& e) {
     throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML/JSON: " + e.msg);
