@@ -54,6 +54,18 @@ file(GLOB FDYN_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/fdyn/*.c
 add_executable(fdyn ${FDYN_APP_SOURCES})
 target_link_libraries(fdyn PRIVATE fdyn_core CLI11::CLI11)
 set_target_properties(fdyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Optional: MPI for `mpirun -n K fdyn montecarlo` (Debian openmpi-bin, libopenmpi-dev; docs/montecarlo.md).
+option(FDYN_WITH_MPI "build MPI into fdyn montecarlo when MPI is found" ON)
+if(FDYN_WITH_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+if(MPI_C_FOUND)
+  target_link_libraries(fdyn PRIVATE MPI::MPI_C)
+  target_compile_definitions(fdyn PRIVATE FDYN_HAVE_MPI)
+  message(STATUS "fdyn montecarlo: MPI found (${MPI_C_LIBRARIES})")
+else()
+  message(STATUS "fdyn montecarlo: MPI not found, threads only")
+endif()
 
 include(cmake/viewer.cmake)
 

@@ -5,6 +5,7 @@ set -euo pipefail
 pkgs=(cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-numpy)
 pkgs+=(chromium); command -v npm >/dev/null 2>&1 || pkgs+=(nodejs npm)  # report viewer build (npm), render test (chromium)
+pkgs+=(openmpi-bin libopenmpi-dev)  # MPI ranks for fdyn montecarlo (optional feature; docs/montecarlo.md)
 pkgs+=("$@")
 missing=()
 for p in "${pkgs[@]}"; do

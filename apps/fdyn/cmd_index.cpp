@@ -57,6 +57,8 @@ std::vector<std::pair<std::string, std::string>> key_metrics(const nlohmann::jso
     if (k == "title" || k == "status" || k == "description") continue;
     if (v.is_number() || v.is_boolean() || (v.is_string() && v.get<std::string>().size() <= 40))
       out.emplace_back(k, value_text(v));
+    else if (v.is_object() && v.contains("limit") && v["limit"].is_object() && v["limit"].contains("rate"))
+      out.emplace_back(k, "within limit in " + value_text(100.0 * v["limit"]["rate"].get<double>()) + " % of runs");
     else if (v.is_object() && v.contains("value") && v["value"].is_number())
       out.emplace_back(k, value_text(v["value"]) + (v.contains("unit") ? " " + value_text(v["unit"]) : ""));
   }
@@ -113,7 +115,7 @@ int run(const std::string& dir_s) {
       h << "<br><small>stop: " << esc(s["stop_reason"].get<std::string>()) << "</small>";
     h << "</td><td class=\"" << (ok ? "ok" : "bad") << "\">" << esc(status) << "</td><td>";
     bool first = true;
-    for (const char* f : {"report.html", "summary.json", "history.csv", "trajectory.acmi", "trajectory.kml", "figures"}) {
+    for (const char* f : {"report.html", "summary.json", "history.csv", "runs.csv", "trajectory.acmi", "trajectory.kml", "figures"}) {
       if (!fs::exists(e / f)) continue;
       h << (first ? "" : " · ") << "<a href=\"" << url(name) << "/" << f << "\">" << f << "</a>";
       first = false;

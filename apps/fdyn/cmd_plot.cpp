@@ -69,6 +69,12 @@ int run(const Options& o) {
 
 }  // namespace
 
+int plot_folder(const std::string& dir) {
+  Options o;
+  o.dir = dir;
+  return run(o);
+}
+
 void register_plot(CLI::App& app, Action& action) {
   auto opt = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("plot", "Paper-style figures (PNG, SVG) of a run or study output folder");

@@ -70,11 +70,14 @@ int run(const Options& o) {
     std::sort(csvs.begin(), csvs.end());
     for (const auto& p : csvs) hs.emplace_back(p.stem().string(), read_history_csv(p));
   }
-  if (hs.empty()) throw InputError(o.dir + ": no history.csv and no *.csv with columns \"t (s)\" and V, alpha or x_g");
+  nlohmann::json summary = read_json_if(dir / "summary.json");
+  // A Monte Carlo study folder (runs.csv, summary.json with "study": "montecarlo") has no histories.
+  const bool montecarlo = summary.is_object() && summary.value("study", std::string()) == "montecarlo";
+  if (hs.empty() && !montecarlo)
+    throw InputError(o.dir + ": no history.csv and no *.csv with columns \"t (s)\" and V, alpha or x_g");
   std::vector<ReportRun> runs;
   for (const auto& [name, h] : hs) runs.push_back(ReportRun{name, &h});
 
-  nlohmann::json summary = read_json_if(dir / "summary.json");
   ReportOptions ro;
   ro.title = o.title;
   if (ro.title.empty() && summary.contains("title") && summary["title"].is_string()) ro.title = summary["title"];
@@ -86,7 +89,7 @@ int run(const Options& o) {
   ro.analyses = read_json_if(dir / "analyses.json");
   OutputDir out(dir);
   write_study_report(out, runs, summary, ro);
-  if (o.exports) {
+  if (o.exports && !runs.empty()) {
     TrajectoryExportOptions eo;
     eo.origin = GeoOrigin{o.lat, o.lon, o.alt};
     eo.title = ro.title;

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fdyn ") + FDYN_VERSION);
   app.require_subcommand(1);
   Action action;
-  for (Registrar r : {&register_run, &register_batch, &register_rotor, &register_trim, &register_results}) r(app, action);
+  for (Registrar r : {&register_run, &register_batch, &register_montecarlo, &register_rotor, &register_trim, &register_results}) r(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -34,6 +34,9 @@ def main():
     ap.add_argument("--min-plots", type=int, default=1)
     ap.add_argument("--runs", type=int, default=1)
     ap.add_argument("--sections", default="", help="comma-separated section ids that must exist")
+    ap.add_argument("--webgl", type=int, default=1, help="WebGL 3D views expected (0 for a Monte Carlo study page)")
+    ap.add_argument("--first", default="", help="id of the section the page must open on")
+    ap.add_argument("--collapsed", default="", help="id of a section that must hold a closed <details>")
     a = ap.parse_args()
 
     shutil.rmtree(a.work, ignore_errors=True)
@@ -79,8 +82,14 @@ def main():
         problems.append("Chromium console: %s" % console_errors[:5])
     if res["failed"]:
         problems.append("canvases not rendered: %s" % res["failed"])
-    if res["webgl"] != 1:
-        problems.append("expected one WebGL 3D view, found %d" % res["webgl"])
+    if res["webgl"] != a.webgl:
+        problems.append("expected %d WebGL 3D view(s), found %d" % (a.webgl, res["webgl"]))
+    if a.first and (not res["sections"] or res["sections"][0] != a.first):
+        problems.append("the page opens on section %s, expected %s" % (res["sections"][:1], a.first))
+    if a.collapsed:
+        m2 = re.search(r'<section class="group" id="%s"><details>' % re.escape(a.collapsed), r.stdout)
+        if not m2:
+            problems.append("section %s is not a collapsed <details>" % a.collapsed)
     if res["plots"] < a.min_plots:
         problems.append("expected at least %d plots, found %d" % (a.min_plots, res["plots"]))
     if res["runs"] != a.runs:

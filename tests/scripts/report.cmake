@@ -9,11 +9,12 @@ if(FDYN_VIEWER_AVAILABLE AND FDYN_CHROMIUM AND EXISTS ${FDYN_SYSTEM_PYTHON})
   add_test(NAME report.render_tiltrotor_run
     COMMAND ${FDYN_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/check_report.py
             $<TARGET_FILE:fdyn> ${FDYN_CHROMIUM} ${_fx}/tiltrotor ${_work}/tiltrotor
-            --min-plots 20 --runs 1 --sections summary,view3d,group-paper000,group-controls,group-rotor,analyses)
+            --min-plots 20 --runs 1 --sections summary,view3d,group-paper000,group-controls,group-rotor,analyses,all-values
+            --first summary --collapsed all-values)
   add_test(NAME report.render_high_alpha_study
     COMMAND ${FDYN_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/check_report.py
             $<TARGET_FILE:fdyn> ${FDYN_CHROMIUM} ${_fx}/high_alpha ${_work}/high_alpha
-            --min-plots 10 --runs 2 --sections summary,view3d,group-paper001,analyses)
+            --min-plots 10 --runs 2 --sections summary,view3d,group-paper001,analyses,all-values --first summary)
   set_tests_properties(report.render_tiltrotor_run report.render_high_alpha_study PROPERTIES TIMEOUT 120)
 elseif(FDYN_BUILD_TESTS)
   message(WARNING "report rendering tests skipped: need node/npm (viewer) and chromium (scripts/deps.sh)")

@@ -28,6 +28,11 @@ trim map (a `fdyn trim-map` folder: trim_map.csv, power_curve.csv):
                        highest trimmed speed per nacelle angle)
   trim_power           power required vs V in helicopter (delta max) and airplane (delta min)
                        mode with the installed-power limit line
+Monte Carlo study (a `fdyn montecarlo` folder: runs.csv, summary.json with "study": "montecarlo"):
+  mc_hist_<metric>     histogram of the metric over the completed runs, its limits marked, the
+                       pass rate with its Wilson 95 % interval in the title
+  mc_scatter_<metric>  the metric vs each drawn value, one panel per dispersed field, runs
+                       within every limit and outside one in different colours
 Anything else with a time column: <name>_other, all its columns.
 
 Exit codes: 0 ok, 2 bad input (no folder, nothing to plot).
@@ -410,6 +415,77 @@ def trim_map_figures(d, out, fmts, written):
         save(fig, out, "trim_power", fmts, written)
 
 
+def safe_name(n):
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", n)
+
+
+def montecarlo_figures(d, out, fmts, written):
+    """Histograms and scatter plots of a Monte Carlo study folder (runs.csv + summary.json)."""
+    with open(os.path.join(d, "summary.json")) as f:
+        summ = json.load(f)
+    with open(os.path.join(d, "runs.csv"), newline="") as f:
+        rows = list(csv.reader(f))
+    head, body = rows[0], rows[1:]
+
+    def col(name, unit):
+        h = "%s (%s)" % (name, unit) if unit else name
+        k = head.index(h)
+        return [float(r[k]) if r[k] != "" else math.nan for r in body]
+
+    ok = [r[head.index("pass")] == "1" for r in body]
+    fields = [(e["name"], e.get("unit", "")) for e in summ.get("dispersions", [])]
+    drawn = [col(n, u) for n, u in fields]
+    for name, m in summ.get("metrics", {}).items():
+        unit = m.get("unit", "")
+        v = col(name, unit)
+        xs = [x for x in v if not math.isnan(x)]
+        if not xs:
+            continue
+        ylab = "%s (%s)" % (name, unit) if unit else name
+        fig, ax = plt.subplots(figsize=(6.4, 3.6))
+        ax.hist(xs, bins=min(30, max(5, int(math.sqrt(len(xs))))), color="#4c72b0", edgecolor="k", lw=0.5)
+        for key, ls in (("limit_min", "--"), ("limit_max", "--")):
+            if key in m:
+                ax.axvline(m[key], color="#c44e52", ls=ls, lw=1.5, label=key.replace("_", " "))
+        title = "%s: %d runs" % (name, len(xs))
+        lim = m.get("limit")
+        if lim:
+            title += ", within limit %.1f %% (95 %%: %.1f-%.1f %%)" % (100 * lim["rate"], 100 * lim["ci95"][0],
+                                                                      100 * lim["ci95"][1])
+            ax.legend()
+        ax.set_title(title)
+        ax.set_xlabel(ylab)
+        ax.set_ylabel("runs")
+        fig.tight_layout()
+        save(fig, out, "mc_hist_" + safe_name(name), fmts, written)
+        if not fields:
+            continue
+        n = len(fields)
+        ncols = min(3, n)
+        nrows = (n + ncols - 1) // ncols
+        fig, axes = plt.subplots(nrows, ncols, figsize=(4.2 * ncols, 3.0 * nrows + 0.5), squeeze=False, sharey=True)
+        for k, ax in enumerate(axes.flat):
+            if k >= n:
+                ax.set_visible(False)
+                continue
+            fx = drawn[k]
+            for good, colr, lab in ((True, "#4c72b0", "every limit met"), (False, "#c44e52", "a limit missed or failed")):
+                pts = [(x, y) for x, y, o in zip(fx, v, ok) if o == good and not math.isnan(y)]
+                if pts:
+                    ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=10, color=colr, label=lab)
+            for key in ("limit_min", "limit_max"):
+                if key in m:
+                    ax.axhline(m[key], color="#c44e52", ls="--", lw=1)
+            fn, fu = fields[k]
+            ax.set_xlabel("%s (%s)" % (fn, fu) if fu else fn)
+            if k % ncols == 0:
+                ax.set_ylabel(ylab)
+        axes.flat[0].legend(fontsize=8)
+        fig.suptitle("%s vs the drawn values" % name)
+        fig.tight_layout()
+        save(fig, out, "mc_scatter_" + safe_name(name), fmts, written)
+
+
 def as_list(x):
     return x if isinstance(x, list) else [x]
 
@@ -426,8 +502,19 @@ def main():
     out = a.out or os.path.join(a.dir, "figures")
     fmts = [f.strip() for f in a.formats.split(",") if f.strip()]
     tables = []
+    written = []
+    summary_path = os.path.join(a.dir, "summary.json")
+    if os.path.isfile(os.path.join(a.dir, "runs.csv")) and os.path.isfile(summary_path):
+        try:
+            with open(summary_path) as f:
+                is_mc = json.load(f).get("study") == "montecarlo"
+            if is_mc:
+                montecarlo_figures(a.dir, out, fmts, written)
+        except (ValueError, OSError, csv.Error, KeyError, IndexError) as e:
+            print("fdyn plot: error: %s: %s" % (a.dir, e), file=sys.stderr)
+            return 2
     for f in sorted(os.listdir(a.dir)):
-        if not f.endswith(".csv"):
+        if not f.endswith(".csv") or f == "runs.csv":
             continue
         try:
             t = Table(os.path.join(a.dir, f))
@@ -441,7 +528,6 @@ def main():
     if os.path.isfile(ap_path):
         with open(ap_path) as f:
             analyses = json.load(f)
-    written = []
     if os.path.isfile(os.path.join(a.dir, "trim_map.csv")):
         try:
             trim_map_figures(a.dir, out, fmts, written)

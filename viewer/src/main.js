@@ -5,6 +5,8 @@ import { el, fmt, rendered } from './util.js';
 import { buildTimeHistories, setTimeCursor, setPickHandler } from './plots.js';
 import { build3D } from './view3d.js';
 import { buildAnalyses, table } from './analyses.js';
+import { buildResult, buildFinalValues } from './result.js';
+import { buildMonteCarlo } from './montecarlo.js';
 import { selfTest } from './selftest.js';
 
 // A run: columns [{name, unit}] and column-major data (one array per column, column 0 is t).
@@ -44,13 +46,11 @@ function main() {
 
   const app = document.getElementById('app');
   const toc = [];
-  if (data.summary && Object.keys(data.summary).length) {
-    const sec = el('section', { class: 'group', id: 'summary' });
-    sec.append(el('h2', { text: 'Summary' }));
-    sec.append(table(null, ['metric', 'value'], flatten(data.summary)));
-    app.append(sec);
-    toc.push({ id: sec.id, title: 'Summary' });
-  }
+  // First screen: a Monte Carlo study's pass rates and histograms, or a run's metrics with their
+  // limits and its key figures; the full list of values comes collapsed at the end.
+  const summary = data.summary || {};
+  if (summary.study === 'montecarlo') buildMonteCarlo(app, summary, toc);
+  else if (Object.keys(summary).length) buildResult(app, summary, toc);
   let view = null;
   const viewBox = el('div');
   app.append(viewBox);
@@ -68,6 +68,7 @@ function main() {
   if (runs.length) buildTimeHistories(plotsBox, runs, toc);
   setPickHandler((t) => view && view.setTime(t));
   buildAnalyses(analysesBox, data.analyses, runs, toc);
+  if (Object.keys(summary).length) buildFinalValues(app, flatten(summary), toc);
 
   const nav = document.getElementById('toc');
   for (const t of toc) nav.append(el('a', { href: '#' + t.id, text: t.title }));

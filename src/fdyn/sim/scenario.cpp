@@ -10,11 +10,10 @@ namespace fdyn {
 
 namespace {
 // Controller files dispatch on their `type:` (block_diagram by default).
-std::shared_ptr<const Controller> load_controller_file(const std::filesystem::path& f, const Vehicle& v,
+std::shared_ptr<const Controller> load_controller_file(const ConfigNode& file, const Vehicle& v,
                                                        const std::optional<ConfigNode>& commands) {
-  if (ConfigNode::load_file(f).string_or("type", "block_diagram") == "tiltrotor_autopilot")
-    return load_tiltrotor_autopilot(f, v, commands);
-  return load_block_diagram_file(f, v, commands);
+  if (file.string_or("type", "block_diagram") == "tiltrotor_autopilot") return load_tiltrotor_autopilot(file, v, commands);
+  return load_block_diagram(file, v, commands);
 }
 }  // namespace
 
@@ -50,16 +49,20 @@ InitialCondition read_initial_condition(const ConfigNode& n) {
 Scenario load_scenario(const std::filesystem::path& file) { return load_scenario(ConfigNode::load_file(file)); }
 
 Scenario load_scenario(const ConfigNode& root) {
+  return load_scenario(root, [](const std::filesystem::path& f) { return ConfigNode::load_file(f); });
+}
+
+Scenario load_scenario(const ConfigNode& root, const ScenarioFileReader& read) {
   root.expect_keys({"name", "description", "vehicle", "duration", "output_rate", "integrator", "environment",
                     "geo_origin", "initial", "inputs", "input_rate", "metrics", "stop_when", "disturbances", "controller",
-                    "commands"});
+                    "commands", "dispersions"});  // dispersions: for `fdyn montecarlo` (sim/montecarlo.hpp)
   Scenario s;
   s.file = root.file();
   s.name = root.string_or("name", root.file().stem().string());
   s.description = root.string_or("description", "");
   s.vehicle_file = root["vehicle"].path();
   try {
-    s.vehicle = load_vehicle(s.vehicle_file);
+    s.vehicle = load_vehicle(read(s.vehicle_file));
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + "\n  (vehicle of scenario " + root["vehicle"].where() + ")");
   }
@@ -115,7 +118,7 @@ Scenario load_scenario(const ConfigNode& root) {
   if (root.has("commands") && !root.has("controller"))
     root["commands"].fail("no 'commands' without a 'controller'");
   if (auto c = root.get("controller"))
-    s.controllers.push_back(load_controller_file(c->path(), *s.vehicle, root.get("commands")));
+    s.controllers.push_back(load_controller_file(read(c->path()), *s.vehicle, root.get("commands")));
   if (auto m = root.get("metrics")) {
     s.metrics = read_metrics(*m);
     std::vector<Signal> cols = {{"t", "s"}};

@@ -578,8 +578,12 @@ void TiltrotorAutopilot::output(double /*t*/, const Vec& z, Vec& y) const {
 
 std::shared_ptr<const Controller> load_tiltrotor_autopilot(const std::filesystem::path& file, const Vehicle& v,
                                                            const std::optional<ConfigNode>& commands) {
+  return load_tiltrotor_autopilot(ConfigNode::load_file(file), v, commands);
+}
+
+std::shared_ptr<const Controller> load_tiltrotor_autopilot(const ConfigNode& root, const Vehicle& v,
+                                                           const std::optional<ConfigNode>& commands) {
   const auto* tv = dynamic_cast<const TiltrotorVehicle*>(&v);
-  const ConfigNode root = ConfigNode::load_file(file);
   if (!tv) root.fail("a tiltrotor vehicle for the tiltrotor_autopilot (vehicle type is '" + v.type() + "')");
   AutopilotCommands c;
   if (commands) c = read_autopilot_commands(*commands);

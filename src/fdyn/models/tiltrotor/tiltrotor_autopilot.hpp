@@ -144,5 +144,8 @@ class TiltrotorAutopilot final : public Controller {
 //! Loads data/controllers/tiltrotor_autopilot.yaml-style files; `commands` is the scenario's block.
 std::shared_ptr<const Controller> load_tiltrotor_autopilot(const std::filesystem::path& file, const Vehicle& v,
                                                            const std::optional<ConfigNode>& commands);
+//! The same from an already parsed file.
+std::shared_ptr<const Controller> load_tiltrotor_autopilot(const ConfigNode& root, const Vehicle& v,
+                                                           const std::optional<ConfigNode>& commands);
 
 }  // namespace fdyn

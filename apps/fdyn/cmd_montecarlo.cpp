@@ -1,0 +1,197 @@
+//! `fdyn montecarlo FILE --runs N [-j THREADS] [--out DIR]`: a Monte Carlo dispersion study
+//! (sim/montecarlo.hpp) on threads, or over MPI ranks when started by `mpirun -n K` (built in when
+//! CMake finds MPI: FDYN_HAVE_MPI). Rank 0 hands out run indices one at a time (longest first) to
+//! whichever rank asks, runs some itself on a second thread, gathers the records and writes the
+//! same runs.csv and summary.json as the threaded run.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "commands.hpp"
+#include "fdyn/io/errors.hpp"
+#include "fdyn/io/output.hpp"
+#include "fdyn/sim/montecarlo.hpp"
+#include "results_commands.hpp"
+
+#ifdef FDYN_HAVE_MPI
+#include <mpi.h>
+#endif
+
+namespace fdyn::cli {
+
+namespace fs = std::filesystem;
+namespace mc = fdyn::montecarlo;
+
+namespace {
+
+struct Options {
+  std::string file;
+  std::string out;
+  std::size_t runs = 0;
+  unsigned threads = 0;
+  bool seed_set = false;
+  std::uint64_t seed = 0;
+  bool figures = true;
+  bool quiet = false;
+};
+
+#ifdef FDYN_HAVE_MPI
+// Started by mpirun/srun? (Then MPI is initialised; a plain start stays MPI-free.)
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+struct MpiSession {
+  int rank = 0, size = 1;
+  MpiSession() {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+  ~MpiSession() { MPI_Finalize(); }
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+};
+
+constexpr int kTagResult = 1;  // worker -> 0: a record (empty: first request)
+constexpr int kTagWork = 2;    // 0 -> worker: a run index, or -1 when there is none left
+
+// Rank 0: hands out `order` to the other ranks and to one local thread; returns records by index.
+std::vector<mc::RunRecord> mpi_master(const mc::Study& s, int size) {
+  const std::vector<std::size_t> order = mc::schedule(s);
+  std::vector<mc::RunRecord> out(s.runs);
+  std::mutex m;
+  std::size_t next = 0;
+  auto take = [&]() -> long long {
+    std::lock_guard<std::mutex> lock(m);
+    return next < order.size() ? static_cast<long long>(order[next++]) : -1;
+  };
+  std::thread local([&] {
+    for (long long i; (i = take()) >= 0;) out[static_cast<std::size_t>(i)] = mc::run_one(s, static_cast<std::size_t>(i));
+  });
+  int active = size - 1;
+  std::string buf;
+  while (active > 0) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &flag, &st);
+    if (!flag) {  // a polling master, so it does not spin a core against the runs
+      std::this_thread::sleep_for(std::chrono::microseconds(500));
+      continue;
+    }
+    int len = 0;
+    MPI_Get_count(&st, MPI_CHAR, &len);
+    buf.assign(static_cast<std::size_t>(len), '\0');
+    MPI_Recv(buf.data(), len, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (len > 0) {
+      mc::RunRecord r = mc::decode(buf);
+      out[r.index] = std::move(r);
+    }
+    long long i = take();
+    MPI_Send(&i, 1, MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    if (i < 0) --active;
+  }
+  local.join();
+  return out;
+}
+
+void mpi_worker(const mc::Study& s) {
+  std::string msg;  // empty: "give me work"
+  for (;;) {
+    MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
+    long long i = -1;
+    MPI_Recv(&i, 1, MPI_LONG_LONG, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (i < 0) return;
+    msg = mc::encode(mc::run_one(s, static_cast<std::size_t>(i)));
+  }
+}
+#endif
+
+int run(const Options& o) {
+  const ConfigNode root = ConfigNode::load_file(o.file);
+  int rank = 0, size = 1;
+#ifdef FDYN_HAVE_MPI
+  std::unique_ptr<MpiSession> mpi;
+  if (launched_by_mpi()) {
+    mpi = std::make_unique<MpiSession>();
+    rank = mpi->rank, size = mpi->size;
+  }
+#endif
+  (void)rank;
+  mc::Study s = mc::read_study(root);  // every rank reads and checks the same files
+  if (o.runs) s.runs = o.runs;
+  if (o.seed_set) s.seed = o.seed;
+  const fs::path out_dir = o.out.empty() ? fs::path("out") / fs::path(o.file).stem() : fs::path(o.out);
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<mc::RunRecord> runs;
+#ifdef FDYN_HAVE_MPI
+  if (size > 1) {
+    if (rank != 0) {
+      mpi_worker(s);
+      return kOk;
+    }
+    runs = mpi_master(s, size);
+  } else
+#endif
+    runs = mc::run_all(s, threads);
+#ifdef FDYN_HAVE_MPI
+  mpi.reset();  // MPI_Finalize before the files, the report and the figures (a forked python)
+#endif
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  OutputDir out(out_dir);
+  nlohmann::json summary = mc::write_study(s, runs, out);
+  out.write_json("summary.json", summary);
+  out.commit();
+  try {
+    write_folder_report(out_dir.string(), s.name);
+  } catch (const std::exception& e) {
+    std::cerr << "fdyn: warning: report.html not written: " << e.what() << "\n";
+  }
+  if (o.figures && plot_folder(out_dir.string()) != kOk) std::cerr << "fdyn: warning: figures not drawn\n";
+  if (!o.quiet) {
+    std::size_t failed = 0;
+    for (const auto& r : runs) failed += r.failed ? 1 : 0;
+    const auto& all = summary["all_limits"];
+    std::cerr << "fdyn: montecarlo " << s.name << ": " << runs.size() << " runs ("
+              << (size > 1 ? std::to_string(size) + " MPI ranks" : std::to_string(threads) + " threads") << ") in " << wall
+              << " s = " << static_cast<double>(runs.size()) / wall << " runs/s; " << failed << " failed; every limit met in "
+              << all["pass"] << " of " << all["of"] << " runs; wrote " << out_dir.string() << "/{runs.csv,summary.json,report.html}\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+void register_montecarlo(CLI::App& app, Action& action) {
+  auto opt = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("montecarlo", "Monte Carlo dispersion study of a scenario (threads or MPI ranks)");
+  cmd->add_option("file", opt->file, "scenario with a 'dispersions:' block, or a 'study: montecarlo' file")->required();
+  cmd->add_option("--runs,-n", opt->runs, "number of runs (default: the file's dispersions.runs)")->check(CLI::Range(1, 10000000));
+  cmd->add_option("-j,--threads", opt->threads, "threads (default: all cores; under mpirun one per rank)");
+  cmd->add_option("--out,-o", opt->out, "output folder (default: out/<file stem>)");
+  cmd->add_option_function<std::uint64_t>("--seed", [opt](std::uint64_t v) { opt->seed = v, opt->seed_set = true; },
+                                          "master seed (default: the file's dispersions.seed)");
+  cmd->add_flag_function("--no-figures", [opt](std::int64_t) { opt->figures = false; }, "do not draw the figures (fdyn plot)");
+  cmd->add_flag("--quiet,-q", opt->quiet, "no summary on stderr");
+  cmd->footer(
+      "Writes DIR/runs.csv (one row per run: drawn values, every metric, pass, status, stop reason),\n"
+      "DIR/summary.json (per metric: mean, std, percentiles 1/5/50/95/99, histogram, pass rate with its\n"
+      "Wilson 95 % interval), DIR/report.html and DIR/figures/ (histograms, metric vs drawn value).\n"
+      "Run i draws its values from the master seed and i alone: any -j or MPI split gives the same files.\n"
+      "A run that fails (rejected value, numerical failure) is recorded as failed with its reason.\n\n"
+      "Examples:\n"
+      "  fdyn montecarlo data/studies/montecarlo_case5_hover_climb.yaml --runs 50 -j 2\n"
+      "  mpirun -n 4 build/fdyn montecarlo data/studies/montecarlo_case5_hover_climb.yaml --out out/mc\n"
+      "Exit codes: 0 study done (whatever the pass rate), 2 bad input, 4 I/O error.");
+  cmd->callback([opt, &action] { action = [opt] { return run(*opt); }; });
+}
+
+}  // namespace fdyn::cli
