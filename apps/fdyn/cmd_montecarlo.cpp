@@ -155,7 +155,13 @@ int run(const Options& o) {
   } catch (const std::exception& e) {
     std::cerr << "fdyn: warning: report.html not written: " << e.what() << "\n";
   }
-  if (o.figures && plot_folder(out_dir.string()) != kOk) std::cerr << "fdyn: warning: figures not drawn\n";
+  if (o.figures) {
+    try {
+      if (plot_folder(out_dir.string()) != kOk) std::cerr << "fdyn: warning: figures not drawn\n";
+    } catch (const std::exception& e) {
+      std::cerr << "fdyn: warning: figures not drawn: " << e.what() << "\n";
+    }
+  }
   if (!o.quiet) {
     std::size_t failed = 0;
     for (const auto& r : runs) failed += r.failed ? 1 : 0;

@@ -10,7 +10,7 @@
 
 #include "fdyn/io/errors.hpp"
 #include "fdyn/sim/counter_rng.hpp"
-#include "fdyn/sim/scenario.hpp"
+#include "fdyn/sim/scenario_files.hpp"
 
 namespace fdyn::montecarlo {
 

@@ -1,4 +1,5 @@
 #include "fdyn/sim/scenario.hpp"
+#include "fdyn/sim/scenario_files.hpp"
 
 #include "fdyn/control/block_diagram.hpp"
 #include "fdyn/models/tiltrotor/tiltrotor_autopilot.hpp"

@@ -21,7 +21,6 @@
 //!   input_rate: 100                      # [Hz]
 //!   metrics: [...]                       # sim/metrics.hpp
 #include <filesystem>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,11 +52,6 @@ struct Scenario {
 Scenario load_scenario(const std::filesystem::path& file);
 //! The same from an already parsed root (used when dispatching between scenarios and studies).
 Scenario load_scenario(const ConfigNode& root);
-//! Reads a file the scenario refers to (its vehicle, its controller).
-using ScenarioFileReader = std::function<ConfigNode(const std::filesystem::path&)>;
-//! The same, reading the vehicle and controller files through `read` (Monte Carlo runs pass one
-//! that applies their dispersions to the parsed files; sim/montecarlo.hpp).
-Scenario load_scenario(const ConfigNode& root, const ScenarioFileReader& read);
 InitialCondition read_initial_condition(const ConfigNode& n);
 
 }  // namespace fdyn
