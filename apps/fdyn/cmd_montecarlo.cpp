@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cmd_montecarlo.hpp"
 #include "commands.hpp"
 #include "fdyn/io/errors.hpp"
 #include "fdyn/io/output.hpp"

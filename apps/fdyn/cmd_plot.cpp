@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "fdyn/io/errors.hpp"
+#include "cmd_montecarlo.hpp"
 #include "results_commands.hpp"
 
 namespace fdyn::cli {

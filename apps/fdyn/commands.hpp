@@ -17,7 +17,6 @@ using Registrar = void (*)(CLI::App& app, Action& action);
 
 void register_run(CLI::App& app, Action& action);
 void register_batch(CLI::App& app, Action& action);
-void register_montecarlo(CLI::App& app, Action& action);  //!< cmd_montecarlo.cpp (threads, MPI)
 void register_rotor(CLI::App& app, Action& action);
 void register_results(CLI::App& app, Action& action);  //!< report, plot, index (cmd_report.cpp)
 void register_trim(CLI::App& app, Action& action);    //!< trim, trim-map, linearize (cmd_trim*.cpp, cmd_linearize.cpp)

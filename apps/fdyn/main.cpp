@@ -2,6 +2,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "cmd_montecarlo.hpp"
 #include "commands.hpp"
 #include "fdyn/io/errors.hpp"
 

@@ -9,7 +9,5 @@ void register_plot(CLI::App& app, Action& action);    //!< cmd_plot.cpp
 void register_index(CLI::App& app, Action& action);   //!< cmd_index.cpp
 //! Writes DIR/report.html for a committed run or study folder (as `fdyn report DIR`, silently).
 void write_folder_report(const std::string& dir, const std::string& title);
-//! `fdyn plot DIR` (figures into DIR/figures); returns its exit code.
-int plot_folder(const std::string& dir);
 
 }  // namespace fdyn::cli
