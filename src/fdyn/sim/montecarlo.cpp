@@ -102,16 +102,17 @@ Dispersion read_field(const ConfigNode& f, const ConfigNode& scenario_root) {
   // vehicle.* / controller.*: a field of the file the scenario names there.
   const auto dot = path.find_first_of(".[");
   const std::string head = path.substr(0, dot);
-  ConfigNode target = scenario_root;
+  std::optional<ConfigNode> target;  // emplace, never assign (YAML::Node assignment writes through)
+  target.emplace(scenario_root);
   d.file = scenario_root.file();
   d.path = path;
   if ((head == "vehicle" || head == "controller") && dot != std::string::npos && path[dot] == '.') {
     if (!scenario_root.has(head)) pn.fail("a path into the scenario's " + head + " file (the scenario has no '" + head + "')");
     d.file = scenario_root[head].path();
     d.path = path.substr(dot + 1);
-    target = ConfigNode::load_file(d.file);
+    target.emplace(ConfigNode::load_file(d.file));
   }
-  const auto node = find_path(target, d.path);
+  const auto node = find_path(*target, d.path);
   if (!node) pn.fail("the path of a numeric field of " + d.file.string() + " (it has no field '" + d.path + "')");
   if (!node->is_scalar())
     pn.fail("the path of a numeric field of " + d.file.string() + " ('" + d.path + "' at " + node->where() +
@@ -160,7 +161,10 @@ Dispersion read_field(const ConfigNode& f, const ConfigNode& scenario_root) {
 }  // namespace
 
 std::optional<ConfigNode> find_path(const ConfigNode& n, std::string_view path) {
-  ConfigNode cur = n;
+  // Never assign one ConfigNode to another: YAML::Node assignment overwrites the referenced node.
+  // Each step constructs the next node afresh (optional::emplace).
+  std::optional<ConfigNode> cur;
+  cur.emplace(n);
   std::size_t i = 0;
   while (i < path.size()) {
     if (path[i] == '.') {
@@ -169,20 +173,20 @@ std::optional<ConfigNode> find_path(const ConfigNode& n, std::string_view path) 
     }
     if (path[i] == '[') {
       const std::size_t close = path.find(']', i);
-      if (close == std::string_view::npos || !cur.is_sequence()) return std::nullopt;
+      if (close == std::string_view::npos || !cur->is_sequence()) return std::nullopt;
       const std::string num(path.substr(i + 1, close - i - 1));
       if (num.empty() || num.size() > 9 || num.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
       const std::size_t k = std::stoul(num);
-      const auto items = cur.items();
+      const auto items = cur->items();
       if (k >= items.size()) return std::nullopt;
-      cur = items[k];
+      cur.emplace(items[k]);
       i = close + 1;
       continue;
     }
     const std::size_t end = path.find_first_of(".[", i);
     const std::string key(path.substr(i, end == std::string_view::npos ? std::string_view::npos : end - i));
-    if (!cur.is_map() || !cur.has(key)) return std::nullopt;
-    cur = cur[key];
+    if (!cur->is_map() || !cur->has(key)) return std::nullopt;
+    cur.emplace((*cur)[key]);
     i = end == std::string_view::npos ? path.size() : end;
   }
   return cur;
@@ -224,15 +228,16 @@ double percentile(const std::vector<double>& v, double p) {
 Study read_study(const ConfigNode& root) {
   Study s;
   std::optional<ConfigNode> disp;
-  ConfigNode scenario = root;
+  std::optional<ConfigNode> scenario_opt;  // emplace, never assign (YAML::Node assignment writes through)
+  scenario_opt.emplace(root);
   std::optional<std::size_t> runs;
   if (root.has("study")) {
     root.expect_keys({"study", "name", "description", "scenario", "runs", "dispersions", "metrics"});
     if (auto m = root.get("metrics")) s.metrics = read_metrics(*m);
     s.scenario_file = root["scenario"].path();
-    scenario = ConfigNode::load_file(s.scenario_file);
+    scenario_opt.emplace(ConfigNode::load_file(s.scenario_file));
     disp = root.get("dispersions");
-    if (!disp) disp = scenario.get("dispersions");
+    if (!disp) disp = scenario_opt->get("dispersions");
     if (!disp) root.fail("a 'dispersions:' block here or in the scenario " + s.scenario_file.string());
     if (root.has("runs")) runs = static_cast<std::size_t>(root["runs"].integer(1, 10000000));
     s.name = root.string_or("name", root.file().stem().string());
@@ -252,6 +257,7 @@ Study read_study(const ConfigNode& root) {
   }
   if (auto r = disp->get("runs")) s.runs = static_cast<std::size_t>(r->integer(1, 10000000));
   if (runs) s.runs = *runs;
+  const ConfigNode& scenario = *scenario_opt;
   for (const auto& f : (*disp)["fields"].items(1)) s.fields.push_back(read_field(f, scenario));
   // The nominal scenario must load (a bad file is bad input, not N failed runs).
   const Scenario nominal = load_scenario(scenario);

@@ -13,7 +13,7 @@
 //!       - {path: initial.attitude.psi, list: [0, 90, 180]}          # one of, at random
 //!       - {path: duration, sequence: [60, 70, 80]}                  # run i takes entry i mod 3
 //! A path is a field of the scenario file, or with the first part `vehicle` / `controller` a field
-//! of the scenario's vehicle / controller file (list entries as [i]). Numbers are in the unit the
+//! of the scenario's vehicle / controller file (list entries as [i]; quote such a path inside {...}). Numbers are in the unit the
 //! field is written in; "N%" is a percent of the nominal (file) value. normal: {mean, sigma}
 //! (mean defaults to the nominal), uniform: {min, max}, truncated_normal: {mean, sigma, min, max}
 //! (min/max default to mean -/+ 3 sigma). The drawn value is written into the parsed file before
