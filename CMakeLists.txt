@@ -40,19 +40,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(pugixml REQUIRED)  # DAVE-ML (AIAA S-119) reader, io/daveml.*
 
-# ---- the library: every .cpp under src/fdyn, one folder per layer -------------
-file(GLOB_RECURSE FDYN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/fdyn/*.cpp)
-add_library(fdyn_core STATIC ${FDYN_SOURCES})
+# ---- the library: one static target per layer (cmake/layers.cmake, docs/architecture.md) --
 configure_file(cmake/build_info.hpp.in ${PROJECT_BINARY_DIR}/generated/fdyn/build_info.hpp @ONLY)
-target_include_directories(fdyn_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(fdyn_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(fdyn_core PUBLIC FDYN_VERSION="${PROJECT_VERSION}")
+include(cmake/layers.cmake)
 
 # ---- the command line: build/fdyn ----------------------------------------------
 file(GLOB FDYN_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/fdyn/*.cpp)
 add_executable(fdyn ${FDYN_APP_SOURCES})
-target_link_libraries(fdyn PRIVATE fdyn_core CLI11::CLI11)
+target_link_libraries(fdyn PRIVATE fdyn_models fdyn_apps_includes CLI11::CLI11)
 set_target_properties(fdyn PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # Optional: MPI for `mpirun -n K fdyn montecarlo` (Debian openmpi-bin, libopenmpi-dev; docs/montecarlo.md).
 option(FDYN_WITH_MPI "build MPI into fdyn montecarlo when MPI is found" ON)
@@ -68,6 +65,7 @@ else()
 endif()
 
 include(cmake/viewer.cmake)
+include(python/python.cmake)
 
 # ---- tests: unit, physics, check cases, bad input ------------------------------
 if(FDYN_BUILD_TESTS)
@@ -76,7 +74,11 @@ if(FDYN_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB_RECURSE FDYN_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
   add_executable(fdyn_tests ${FDYN_TEST_SOURCES})
-  target_link_libraries(fdyn_tests PRIVATE fdyn_core GTest::gtest GTest::gtest_main)
+  # GeographicLib (Debian libgeographiclib-dev): independent geodetic conversions for the tests only.
+  list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+  find_package(GeographicLib REQUIRED)
+  target_include_directories(fdyn_tests PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  target_link_libraries(fdyn_tests PRIVATE fdyn_core GTest::gtest GTest::gtest_main ${GeographicLib_LIBRARIES})
   # The path of the fdyn binary, in a generated header (tests/support/test_util.hpp includes it).
   file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/generated/fdyn/test_paths.hpp
        CONTENT "#pragma once\n#define FDYN_BINARY \"$<TARGET_FILE:fdyn>\"\n")

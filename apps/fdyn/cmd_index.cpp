@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "fdyn/io/errors.hpp"
-#include "fdyn/io/markup.hpp"
-#include "fdyn/io/output.hpp"
+#include "fdyn/output/markup.hpp"
+#include "fdyn/output/output.hpp"
 #include "results_commands.hpp"
 
 namespace fdyn::cli {
@@ -126,7 +126,7 @@ int run(const std::string& dir_s) {
     h << "</td></tr>\n";
   }
   h << "</tbody></table>\n<p><small>written by fdyn " << FDYN_VERSION << " (fdyn index)</small></p>\n</body></html>\n";
-  OutputDir out(dir);
+  OutputDir out(dir, OutputDir::Kind::existing);
   out.write_text("index.html", h.str());
   for (const auto& p : out.commit()) std::cout << p.string() << "\n";
   return kOk;

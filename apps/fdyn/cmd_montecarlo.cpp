@@ -14,9 +14,11 @@
 #include "cmd_montecarlo.hpp"
 #include "commands.hpp"
 #include "fdyn/io/errors.hpp"
-#include "fdyn/io/output.hpp"
+#include "fdyn/models/registry.hpp"
+#include "fdyn/output/output.hpp"
 #include "fdyn/sim/montecarlo.hpp"
 #include "results_commands.hpp"
+#include "run_output.hpp"
 
 #ifdef FDYN_HAVE_MPI
 #include <mpi.h>
@@ -38,6 +40,7 @@ struct Options {
   std::uint64_t seed = 0;
   bool figures = true;
   bool quiet = false;
+  bool force = false;
 };
 
 #ifdef FDYN_HAVE_MPI
@@ -72,6 +75,7 @@ std::vector<mc::RunRecord> mpi_master(const mc::Study& s, int size) {
   std::size_t next = 0;
   auto take = [&]() -> long long {
     std::lock_guard<std::mutex> lock(m);
+    if (interrupted()) return -1;  // SIGINT/SIGTERM: no further run starts
     return next < order.size() ? static_cast<long long>(order[next++]) : -1;
   };
   std::thread local([&] {
@@ -126,7 +130,7 @@ int run(const Options& o) {
   }
 #endif
   (void)rank;
-  mc::Study s = mc::read_study(root);  // every rank reads and checks the same files
+  mc::Study s = mc::read_study(root, model_registry());  // every rank reads and checks the same files
   if (o.runs) s.runs = o.runs;
   if (o.seed_set) s.seed = o.seed;
   const fs::path out_dir = o.out.empty() ? fs::path("out") / fs::path(o.file).stem() : fs::path(o.out);
@@ -142,12 +146,19 @@ int run(const Options& o) {
     runs = mpi_master(s, size);
   } else
 #endif
-    runs = mc::run_all(s, threads);
+    runs = mc::run_all(s, threads, &interrupt_flag());
 #ifdef FDYN_HAVE_MPI
   mpi.reset();  // MPI_Finalize before the files, the report and the figures (a forked python)
 #endif
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (interrupted()) {
+    std::cerr << "fdyn: interrupted; no result files written (" << out_dir.string() << " unchanged)\n";
+    return kInterrupted;
+  }
   OutputDir out(out_dir);
+  out.set_force(o.force);
+  out.protect(o.file);
+  out.protect(s.scenario_file);
   nlohmann::json summary = mc::write_study(s, runs, out);
   out.write_json("summary.json", summary);
   out.commit();
@@ -183,11 +194,12 @@ void register_montecarlo(CLI::App& app, Action& action) {
   cmd->add_option("file", opt->file, "scenario with a 'dispersions:' block, or a 'study: montecarlo' file")->required();
   cmd->add_option("--runs,-n", opt->runs, "number of runs (default: the file's dispersions.runs)")->check(CLI::Range(1, 10000000));
   cmd->add_option("-j,--threads", opt->threads, "threads (default: all cores; under mpirun one per rank)");
-  cmd->add_option("--out,-o", opt->out, "output folder (default: out/<file stem>)");
+  cmd->add_option("--out,-o", opt->out, "output folder (default: out/<file stem>)")->check(kNonEmptyPath);
   cmd->add_option_function<std::uint64_t>("--seed", [opt](std::uint64_t v) { opt->seed = v, opt->seed_set = true; },
                                           "master seed (default: the file's dispersions.seed)");
   cmd->add_flag_function("--no-figures", [opt](std::int64_t) { opt->figures = false; }, "do not draw the figures (fdyn plot)");
   cmd->add_flag("--quiet,-q", opt->quiet, "no summary on stderr");
+  cmd->add_flag("--force", opt->force, "write into a non-empty output folder that fdyn did not create");
   cmd->footer(
       "Writes DIR/runs.csv (one row per run: drawn values, every metric, pass, status, stop reason),\n"
       "DIR/summary.json (per metric: mean, std, percentiles 1/5/50/95/99, histogram, pass rate with its\n"
@@ -197,7 +209,7 @@ void register_montecarlo(CLI::App& app, Action& action) {
       "Examples:\n"
       "  fdyn montecarlo data/studies/montecarlo_case5_hover_climb.yaml --runs 50 -j 2\n"
       "  mpirun -n 4 build/fdyn montecarlo data/studies/montecarlo_case5_hover_climb.yaml --out out/mc\n"
-      "Exit codes: 0 study done (whatever the pass rate), 2 bad input, 4 I/O error.");
+      "Exit codes: 0 study done (whatever the pass rate), 1 usage, 2 bad input, 4 I/O error, 130 interrupted.");
   cmd->callback([opt, &action] { action = [opt] { return run(*opt); }; });
 }
 

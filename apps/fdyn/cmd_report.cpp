@@ -6,10 +6,12 @@
 #include <fstream>
 #include <iostream>
 
+#include "run_output.hpp"
 #include "results_commands.hpp"
 #include "fdyn/io/errors.hpp"
-#include "fdyn/io/exports.hpp"
-#include "fdyn/io/report.hpp"
+#include "fdyn/models/registry.hpp"
+#include "fdyn/output/exports.hpp"
+#include "fdyn/output/report.hpp"
 
 namespace fdyn::cli {
 
@@ -23,7 +25,8 @@ struct Options {
   std::string vehicle = "auto";
   bool exports = false;
   bool quiet = false;
-  double lat = GeoOrigin{}.latitude_deg, lon = GeoOrigin{}.longitude_deg, alt = GeoOrigin{}.altitude_m;
+  //! The geographic origin as given (checked by parse_option_number: finite, in range, with a unit).
+  std::string lat, lon, alt;
 };
 
 nlohmann::json read_json_if(const fs::path& p) {
@@ -58,6 +61,11 @@ std::string vehicle_type(const nlohmann::json& summary) {
 }
 
 int run(const Options& o) {
+  // Numbers from the command line go through the file reader's checks, before any work.
+  GeoOrigin origin;
+  if (!o.lat.empty()) origin.latitude_deg = rad2deg(parse_option_number("--lat", o.lat, Dim::angle, -89.0 * kDegToRad, 89.0 * kDegToRad));
+  if (!o.lon.empty()) origin.longitude_deg = rad2deg(parse_option_number("--lon", o.lon, Dim::angle, -kPi, kPi));
+  if (!o.alt.empty()) origin.altitude_m = parse_option_number("--alt", o.alt, Dim::length, -1.0e4, 1.0e5);
   const fs::path dir(o.dir);
   if (!fs::is_directory(dir)) throw InputError(o.dir + ": not a folder (expected a run or study output folder)");
   std::vector<std::pair<std::string, History>> hs;
@@ -87,14 +95,24 @@ int run(const Options& o) {
   if (ro.title.empty()) ro.title = fs::absolute(dir).filename().string();
   ro.vehicle = o.vehicle;
   ro.analyses = read_json_if(dir / "analyses.json");
-  OutputDir out(dir);
+  OutputDir out(dir, OutputDir::Kind::existing);
   write_study_report(out, runs, summary, ro);
   if (o.exports && !runs.empty()) {
     TrajectoryExportOptions eo;
-    eo.origin = GeoOrigin{o.lat, o.lon, o.alt};
+    eo.origin = origin;
     eo.title = ro.title;
-    eo.vehicle_type = o.vehicle == "rotorcraft" ? "tiltrotor" : o.vehicle == "fixedwing" ? "rigid_body" : vehicle_type(summary);
+    if (o.vehicle == "rotorcraft") {
+      eo.acmi_model = "Air+Rotorcraft";
+    } else if (o.vehicle == "fixedwing") {
+      eo.acmi_model = "Air+FixedWing";
+    } else if (const ModelKit* kit = model_registry().find(vehicle_type(summary))) {
+      eo.acmi_model = kit->acmi_model;
+    }
     write_trajectory_exports(out, runs, eo);
+  }
+  if (interrupted()) {
+    std::cerr << "fdyn report: interrupted; nothing written to " << dir << "\n";
+    return kInterrupted;
   }
   for (const auto& p : out.commit())
     if (!o.quiet) std::cout << p.string() << "\n";
@@ -125,9 +143,9 @@ void register_report(CLI::App& app, Action& action) {
   cmd->add_option("--title", opt->title, "page title (default: summary.json's title or the folder name)");
   cmd->add_option("--vehicle", opt->vehicle, "3D model")->check(CLI::IsMember({"auto", "rotorcraft", "fixedwing"}));
   cmd->add_flag("--exports", opt->exports, "also write trajectory.acmi (Tacview) and trajectory.kml");
-  cmd->add_option("--lat", opt->lat, "geographic origin latitude [deg] for --exports")->check(CLI::Range(-89.0, 89.0));
-  cmd->add_option("--lon", opt->lon, "geographic origin longitude [deg] for --exports")->check(CLI::Range(-180.0, 180.0));
-  cmd->add_option("--alt", opt->alt, "ground altitude above MSL [m] for --exports");
+  cmd->add_option("--lat", opt->lat, "geographic origin latitude [deg] (-89 to 89) for --exports");
+  cmd->add_option("--lon", opt->lon, "geographic origin longitude [deg] (-180 to 180) for --exports");
+  cmd->add_option("--alt", opt->alt, "ground altitude above MSL [m] (-10 km to 100 km) for --exports");
   cmd->callback([opt, &action] { action = [opt] { return run(*opt); }; });
 }
 

@@ -4,7 +4,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "fdyn/io/output.hpp"
+#include "fdyn/models/registry.hpp"
+#include "fdyn/output/output.hpp"
 #include "fdyn/sim/scenario.hpp"
 #include "fdyn/sim/study.hpp"
 #include "progress.hpp"
@@ -21,23 +22,31 @@ extern "C" void on_signal(int) { g_interrupt.store(true); }
 struct RunOptions {
   std::string file;
   std::string out;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 }  // namespace
 
-int run_file(const std::string& file, const std::string& out_folder, bool quiet, bool progress) {
-  RunOptions o{file, out_folder, quiet};
+int run_file(const std::string& file, const std::string& out_folder, bool quiet, bool progress, bool force) {
+  RunOptions o{file, out_folder, quiet, force};
   const ConfigNode root = ConfigNode::load_file(o.file);
   const std::filesystem::path out_dir =
       o.out.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem() : std::filesystem::path(o.out);
   if (root.has("study")) {
     const std::string type = root["study"].string();
-    for (const auto& st : study_types()) {
-      if (type != st.name) continue;
+    if (const StudyType* found = model_registry().find_study(type)) {
+      const StudyType& st = *found;
       OutputDir out(out_dir);
+      out.set_force(o.force);
+      out.protect(o.file);
       StudyContext ctx;
       ctx.quiet = o.quiet;
+      ctx.cancel = &g_interrupt;
       nlohmann::json summary = st.run(root, out, ctx);
+      if (g_interrupt.load()) {
+        out.discard();
+        std::cerr << "fdyn: interrupted; nothing written to " << out_dir << "\n";
+        return kInterrupted;
+      }
       out.write_json("summary.json", summary);
       if (g_interrupt.load()) {
         std::cerr << "fdyn: interrupted; nothing written to " << out_dir << "\n";
@@ -49,15 +58,23 @@ int run_file(const std::string& file, const std::string& out_folder, bool quiet,
       } catch (const std::exception& e) {
         std::cerr << "fdyn: warning: report.html not written: " << e.what() << "\n";
       }
+      if (g_interrupt.load()) {  // after the commit: the results are complete, only the page is missing
+        std::cerr << "fdyn: interrupted while writing report.html; the study's results in " << out_dir
+                  << " are complete (fdyn report " << out_dir << " writes the page)\n";
+        return kInterrupted;
+      }
       if (!o.quiet) std::cerr << "fdyn: study '" << type << "' wrote " << files.size() + 1 << " files to " << out_dir << "\n";
       return kOk;
     }
     std::string list;
-    for (const auto& st : study_types()) list += (list.empty() ? "" : ", ") + std::string(st.name);
+    for (const auto& st : model_registry().studies()) list += (list.empty() ? "" : ", ") + std::string(st.name);
     root["study"].fail("a known study type (" + (list.empty() ? std::string("none built in") : list) + ")");
   }
-  const Scenario s = load_scenario(root);
+  const Scenario s = load_scenario(root, model_registry());
   OutputDir out(out_dir);
+  out.set_force(o.force);
+  out.protect(o.file);
+  out.protect(s.vehicle_file);
   RunHooks hooks;
   hooks.cancel = &g_interrupt;
   Progress bar(!o.quiet && progress, s.run.t0 + s.run.duration, s.run.t0);
@@ -87,6 +104,8 @@ int run_file(const std::string& file, const std::string& out_folder, bool quiet,
   return kOk;
 }
 
+const std::atomic<bool>& interrupt_flag() { return g_interrupt; }
+
 void install_interrupt_handlers() {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
@@ -96,8 +115,9 @@ void register_run(CLI::App& app, Action& action) {
   auto opts = std::make_shared<RunOptions>();
   auto* cmd = app.add_subcommand("run", "Run a scenario or a study file and write its results");
   cmd->add_option("file", opts->file, "scenario or study file (YAML or JSON)")->required();
-  cmd->add_option("--out,-o", opts->out, "output folder (default: out/<file stem>)");
+  cmd->add_option("--out,-o", opts->out, "output folder (default: out/<file stem>)")->check(kNonEmptyPath);
   cmd->add_flag("--quiet,-q", opts->quiet, "no progress or summary on stderr");
+  cmd->add_flag("--force", opts->force, "write into a non-empty output folder that fdyn did not create");
   cmd->footer(
       "Writes DIR/history.csv (columns 'name (unit)') and DIR/summary.json.\n"
       "Examples:\n"
@@ -107,7 +127,7 @@ void register_run(CLI::App& app, Action& action) {
   cmd->callback([opts, &action] {
     action = [opts] {
       install_interrupt_handlers();
-      return run_file(opts->file, opts->out, opts->quiet, true);
+      return run_file(opts->file, opts->out, opts->quiet, true, opts->force);
     };
   });
 }

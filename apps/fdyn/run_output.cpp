@@ -2,8 +2,10 @@
 
 #include <iostream>
 
-#include "fdyn/io/exports.hpp"
-#include "fdyn/io/report.hpp"
+#include "fdyn/io/errors.hpp"
+#include "fdyn/models/registry.hpp"
+#include "fdyn/output/exports.hpp"
+#include "fdyn/output/report.hpp"
 
 namespace fdyn::cli {
 
@@ -45,10 +47,12 @@ void write_run_files(OutputDir& out, const Scenario& s, const RunResult& r, cons
   ro.vehicle = s.vehicle->type() == "tiltrotor" ? "rotorcraft" : "fixedwing";
   try {
     write_report(out, r.history, summary, ro);
+  } catch (const InputError&) {
+    throw;  // e.g. report.html would overwrite an input file: refuse the run's output
   } catch (const std::runtime_error& e) {
     std::cerr << "fdyn: warning: report.html not written: " << e.what() << "\n";
   }
-  write_trajectory_exports(out, {{s.name, &r.history}}, {s.geo_origin, "2023-06-01T09:00:00Z", s.name, s.vehicle->type()});
+  write_trajectory_exports(out, {{s.name, &r.history}}, {s.geo_origin, "2023-06-01T09:00:00Z", s.name, model_registry().kit_of(*s.vehicle).acmi_model});
 }
 
 }  // namespace fdyn::cli

@@ -6,6 +6,7 @@
 #include "fdyn/sim/scenario.hpp"
 #include "fdyn/models/tiltrotor/tiltrotor_trim.hpp"
 #include "../support/test_util.hpp"
+#include "fdyn/models/registry.hpp"
 
 namespace fdyn {
 namespace {
@@ -43,8 +44,8 @@ TEST(TrimBadInput, ScenarioTrimRejectsMotionFieldsAndOtherVehicles) {
   try {
     load_scenario(f);
     ADD_FAILURE() << "trim accepted for a sphere";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("tiltrotor"), std::string::npos) << e.what();
+  } catch (const InputError& e) {  // a drag-only sphere has no steady flight: a limit binds
+    EXPECT_NE(std::string(e.what()).find("no trim within the limits"), std::string::npos) << e.what();
   }
 }
 

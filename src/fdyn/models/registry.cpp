@@ -1,34 +1,33 @@
-//! Vehicle types by their `type:` field. Add a line here for a new vehicle type.
+//! Vehicle types by their `type:` field and study types by their `study:` field: one line each.
+//! A new vehicle type is one folder under models/ with its kit function, and one line here.
 #include "fdyn/models/registry.hpp"
+
+#include "fdyn/io/errors.hpp"
+#include "fdyn/sim/montecarlo.hpp"
 
 namespace fdyn {
 
-const std::vector<VehicleType>& vehicle_types() {
-  static const std::vector<VehicleType> types = {
-      {"rigid_body", "generic 6-DOF rigid body with constant or tabulated aerodynamics", &load_rigid_body_vehicle},
-      {"high_alpha_longitudinal", "longitudinal fighter at high angle of attack with Goman-Khrabrov separated flow (paper 001)", &load_high_alpha_vehicle},
-      {"tiltrotor", "paper-000 tiltrotor: two blade-element rotors on tilting nacelles, wing, tails, fuselage", &load_tiltrotor},
-  };
-  return types;
+namespace {
+// `study: montecarlo` (sim/montecarlo.hpp), flying the shipped models.
+nlohmann::json montecarlo_study(const ConfigNode& root, OutputDir& out, const StudyContext& ctx) {
+  return montecarlo::run_study(root, out, ctx, model_registry());
+}
+}  // namespace
+
+const ModelRegistry& model_registry() {
+  static const ModelRegistry registry(
+      {
+          rigid_body_kit(),
+          high_alpha_kit(),
+          tiltrotor_kit(),
+      },
+      {
+          high_alpha_study_type(),
+          {"montecarlo", "one scenario flown N times with dispersed fields (docs/montecarlo.md)", &montecarlo_study},
+      });
+  return registry;
 }
 
-VehiclePtr load_vehicle(const std::filesystem::path& file) { return load_vehicle(ConfigNode::load_file(file)); }
-
-VehiclePtr load_vehicle(const ConfigNode& root) {
-  if (!root.is_map()) root.fail("a mapping of vehicle fields");
-  const std::string type = root["type"].string();
-  std::vector<std::string> names;
-  for (const auto& t : vehicle_types()) {
-    if (t.name == type) return t.load(root);
-    names.push_back(t.name);
-  }
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  std::string hint;
-  for (const auto& n : names)
-    if (edit_distance(n, type) <= 3) hint = " (did you mean '" + n + "'?)";
-  throw InputError(root["type"].where() + ": field 'type': unknown vehicle type '" + type + "'" + hint +
-                   "; known types: " + list);
-}
+const TrimSpecification& trim_specification(const Vehicle& v) { return model_registry().trim_specification(v); }
 
 }  // namespace fdyn

@@ -10,6 +10,7 @@
 #include "fdyn/io/errors.hpp"
 #include "fdyn/math/rotation.hpp"
 #include "fdyn/rotor/section_lookup.hpp"
+#include "fdyn/io/table_reader.hpp"
 
 namespace fdyn {
 
@@ -72,6 +73,7 @@ const char* to_string(InflowModel m) {
   switch (m) {
     case InflowModel::uniform: return "uniform";
     case InflowModel::drees: return "drees";
+    case InflowModel::paper: return "paper";
     case InflowModel::bemt: return "bemt";
     case InflowModel::pitt_peters: return "pitt_peters";
   }
@@ -83,9 +85,10 @@ const char* to_string(LoadForm f) {
 InflowModel inflow_model_from_string(const std::string& s) {
   if (s == "uniform") return InflowModel::uniform;
   if (s == "drees") return InflowModel::drees;
+  if (s == "paper") return InflowModel::paper;
   if (s == "bemt") return InflowModel::bemt;
   if (s == "pitt_peters") return InflowModel::pitt_peters;
-  throw std::invalid_argument("unknown inflow model '" + s + "' (uniform, drees, bemt, pitt_peters)");
+  throw std::invalid_argument("unknown inflow model '" + s + "' (uniform, drees, paper, bemt, pitt_peters)");
 }
 LoadForm load_form_from_string(const std::string& s) {
   if (s == "individual_blades" || s == "individual") return LoadForm::individual_blades;
@@ -149,6 +152,14 @@ void RotorModel::init(bool build_lookup) {
     el.twist = p_.twist(el.rbar) - tw07;
     el.sigma_local = p_.n_blades * c / (kPi * R);
   }
+  for (int k = 0; k < kPaddedElements; ++k) {
+    const Element& el = el_[std::min(k, n_el_ - 1)];
+    el_soa_.r[k] = el.r;
+    el_soa_.rho[k] = el.rho;
+    el_soa_.rbar[k] = el.rbar;
+    el_soa_.half_c_w[k] = k < n_el_ ? el.half_c_w : 0.0;
+    el_soa_.twist[k] = el.twist;
+  }
   for (int k = 0; k < p_.n_blades; ++k) {
     blade_cos_[k] = std::cos(2.0 * kPi * k / p_.n_blades);
     blade_sin_[k] = std::sin(2.0 * kPi * k / p_.n_blades);
@@ -185,7 +196,8 @@ int RotorModel::n_flap() const {
 int RotorModel::n_inflow() const {
   switch (p_.options.inflow) {
     case InflowModel::uniform:
-    case InflowModel::drees: return 1;
+    case InflowModel::drees:
+    case InflowModel::paper: return 1;
     case InflowModel::pitt_peters: return 3;
     case InflowModel::bemt: return 0;
   }
@@ -307,6 +319,50 @@ void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double b
     double a_ut[kRotorMaxElements], a_up[kRotorMaxElements], a_u[kRotorMaxElements], a_al[kRotorMaxElements],
         a_vi[kRotorMaxElements];
     bool a_small[kRotorMaxElements];
+    if constexpr (!kBemt && !kSmall) {
+      if (tab.all_exact()) {
+        // Vectorised form of the two passes below for the exact-angle theory with the grid lookup:
+        // two elements per SIMD vector (math/simd.hpp), the same operations in the same order, and the
+        // per-element terms summed in element order afterwards, so the sums are bit-identical.
+        using simd::vd;
+        const ElementArrays& A = el_soa_;
+        double t_fn[kPaddedElements], t_ft[kPaddedElements], t_fb[kPaddedElements], t_mf[kPaddedElements],
+            t_ml[kPaddedElements], t_mr[kPaddedElements], t_q[kPaddedElements];
+        const vd zero = simd::splat(0.0);
+        for (int k = 0; k < n_el_; k += simd::kLanes) {
+          const vd rho = simd::load(A.rho + k), rbar = simd::load(A.rbar + k), hcw = simd::load(A.half_c_w + k);
+          const vd vi = (f.l0 + grad * rbar) * kind;
+          const vd UT = T0 + T1 * rho;
+          const vd UP = P0 + P1 * rho + vi * cb;
+          const vd U2 = UT * UT + UP * UP;
+          const simd::vm skip = U2 < 1e-12;  // U = 0: element skipped
+          const vd U = simd::select(skip, zero, simd::sqrt(U2));
+          const vd al = theta_b + simd::load(A.twist + k) - simd::atan2_fast(UP, UT);
+          vd cl, cd;
+          tab.eval_grid(al, cl, cd);
+          const vd q = rho_air * hcw * U;  // times U: 0.5 rho c U^2 dr / U
+          const vd fn = simd::select(skip, zero, q * (cl * UT - cd * UP));
+          const vd ft = simd::select(skip, zero, -q * (cd * UT + cl * UP));
+          simd::store(t_fn + k, fn);
+          simd::store(t_ft + k, ft);
+          if (kRadialDrag) simd::store(t_fb + k, simd::select(skip, zero, rho_air * hcw * cd * U * (R0 - vi * sb)));
+          simd::store(t_mf + k, rho * fn);
+          simd::store(t_ml + k, rho * ft);
+          simd::store(t_mr + k, simd::load(A.r + k) * fn);
+          simd::store(t_q + k, (e + rho * cb) * ft);
+        }
+        for (int k = 0; k < n_el_; ++k) {
+          r.fn += t_fn[k];
+          r.ft += t_ft[k];
+          if (kRadialDrag) r.fb += t_fb[k];
+          r.m_flap += t_mf[k];
+          r.m_lag += t_ml[k];
+          r.m_rt += t_mr[k];
+          r.q_shaft -= t_q[k];
+        }
+        return;
+      }
+    }
     for (int k = 0; k < n_el_; ++k) {
       const Element& el = el_[k];
       const double vi = kBemt ? vi_bemt[k] : (f.l0 + grad * el.rbar) * kind;
@@ -385,6 +441,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
   }
   InflowField fld;
   double l0 = 0.0;
+  double paper_factor = 1.0;  // extra induced factor of the `paper` inflow (tip loss)
   switch (o.inflow) {
     case InflowModel::uniform:
       l0 = x.inflow[0];
@@ -401,6 +458,24 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       const double ky = -2.0 * mu;
       fld.lc = l0 * (kx * c0 - ky * s0);
       fld.ls = l0 * (kx * s0 + ky * c0);
+      break;
+    }
+    case InflowModel::paper: {
+      // Drees gradients weighted by w(mu), tip-loss factor by 1 - w(mu); the element velocities
+      // carry induced_factor (kind in blade_loads), so the field holds the extra factor only.
+      l0 = x.inflow[0];
+      const double wgt = paper_inflow_blend(mu);
+      const double lam = lambda_c + l0;
+      const double vt = std::sqrt(mu * mu + lam * lam);
+      const double k_tip = o.tip_loss ? tip_loss_induced_factor(2.0 * l0 * vt, N) : 1.0;
+      paper_factor = 1.0 + (1.0 - wgt) * (k_tip - 1.0);
+      const double chi = std::atan2(mu, lam);
+      const double sc = std::sin(chi);
+      const double kx = sc > 1e-6 ? std::clamp((4.0 / 3.0) * (1.0 - std::cos(chi) - 1.8 * mu * mu) / sc, -2.0, 2.0) : 0.0;
+      const double ky = -2.0 * mu;
+      fld.l0 = paper_factor * l0;
+      fld.lc = paper_factor * wgt * l0 * (kx * c0 - ky * s0);
+      fld.ls = paper_factor * wgt * l0 * (kx * s0 + ky * c0);
       break;
     }
     case InflowModel::pitt_peters:
@@ -556,12 +631,13 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
   // Inflow dynamics.
   switch (o.inflow) {
     case InflowModel::uniform:
-    case InflowModel::drees: {
+    case InflowModel::drees:
+    case InflowModel::paper: {
       const double target = solve_glauert_inflow(L.ct, mu, lambda_c, l0);  // warm start: the state
       // Time constant of the Pitt-Peters mean mode: tau = (8/(3 pi)) / (2 Omega V_T).
       const double vt = std::max(std::sqrt(mu * mu + (lambda_c + l0) * (lambda_c + l0)), kMassFlowFloor);
       xdot.inflow[0] = W * 2.0 * vt / kPPMass0 * (target - l0);
-      L.lambda_i = l0 * p_.induced_factor;
+      L.lambda_i = l0 * p_.induced_factor * paper_factor;
       break;
     }
     case InflowModel::pitt_peters: {
@@ -642,12 +718,12 @@ RotorModel RotorModel::from_config(const ConfigNode& n) {
   p.omega_nominal = n["rotor_speed"].positive(Dim::rotor_speed);
   const auto af = n["airfoil"].path();
   p.airfoil_file = af.string();
-  p.airfoil = load_airfoil(af);
+  p.airfoil = load_referenced(n["airfoil"], "airfoil file", [&] { return load_airfoil(af); });
   if (auto d = n.get("induced_factor")) p.induced_factor = d->in_range(0.8, 1.5);
   if (auto m = n.get("model")) {
     m->expect_keys({"inflow", "load_form", "n_radial", "n_azimuth", "tip_loss", "small_angle", "radial_drag"});
     if (auto v = m->get("inflow"))
-      p.options.inflow = inflow_model_from_string(v->choice({"uniform", "drees", "bemt", "pitt_peters"}));
+      p.options.inflow = inflow_model_from_string(v->choice({"uniform", "drees", "paper", "bemt", "pitt_peters"}));
     if (auto v = m->get("load_form"))
       p.options.load_form = load_form_from_string(v->choice({"individual_blades", "revolution_average"}));
     if (auto v = m->get("n_radial")) p.options.n_radial = v->integer(2, kRotorMaxElements);

@@ -53,6 +53,10 @@ enum class InflowModel {
   drees,        //!< Glauert mean + Drees longitudinal/lateral gradients (eqs. 14-15)
   bemt,         //!< radial blade-element-momentum inflow, with optional Prandtl tip loss (eqs. 16-18)
   pitt_peters,  //!< Pitt-Peters 3-state dynamic inflow (beyond the paper)
+  //! The paper's choice: Glauert mean inflow (eqs. 10-12) with the Drees gradients (eqs. 14-15)
+  //! faded in above mu ~ 0.15 and Prandtl's tip loss (eq. 16, as its effective induced factor 1/B,
+  //! B = 1 - sqrt(2 CT)/N) in axial flight faded out; blended continuously (paper_inflow_blend).
+  paper,
 };
 enum class LoadForm {
   individual_blades,   //!< each blade at its own azimuth, loads summed instantaneously (reference)
@@ -160,6 +164,14 @@ struct RotorLoads {
   int element_evaluations = 0;   //!< blade elements evaluated (for benchmarks)
 };
 
+//! Linear response of one rotor evaluation to the hub's acceleration inputs (eq. 3 inertial terms).
+//! Columns: [omega_dot_s (3), specific_force_s (3)] of RotorInput.
+struct RotorAccelerationResponse {
+  Eigen::Matrix<double, 6, 6> load;  //!< d[force_s; moment_s] / d[omega_dot_s; specific_force_s]
+  //! d(beta_ddot)/d[...]: rows 0..n_flap()-1 (individual blades: per blade; average: beta_0, 1c, 1s).
+  Eigen::Matrix<double, kRotorMaxBlades, 6> flap;
+};
+
 class RotorModel {
  public:
   //! Validates and precomputes (mass integrals, quadrature, per-element constants).
@@ -197,6 +209,10 @@ class RotorModel {
 
   //! State derivatives (d beta/dt, d beta_dot/dt, d inflow/dt) and hub loads. Never allocates.
   void evaluate(const RotorState& x, const RotorInput& in, RotorState& xdot, RotorLoads& loads) const;
+  //! The exact linear dependence of evaluate()'s hub loads and flap accelerations on
+  //! in.omega_dot_s and in.specific_force_s (evaluate() is affine in them; no aerodynamics here,
+  //! cheap). A vehicle uses it to solve the rotor/body acceleration coupling without iterating.
+  void acceleration_response(const RotorState& x, const RotorInput& in, RotorAccelerationResponse& r) const;
 
  private:
   struct Element {
@@ -206,6 +222,13 @@ class RotorModel {
     double half_c_w = 0.0; //!< [m^2] 0.5 * chord * quadrature weight (dr)
     double twist = 0.0;    //!< [rad] twist(r) - twist(0.7 R)
     double sigma_local = 0.0;  //!< N c(r) / (pi R)
+  };
+  //! The element constants again as structure of arrays for the vectorised element loop, padded
+  //! to a whole number of SIMD vectors (padding lanes repeat the last element with zero chord).
+  static constexpr int kPaddedElements = kRotorMaxElements;  // a multiple of the lane count (2)
+  struct ElementArrays {
+    double r[kPaddedElements], rho[kPaddedElements], rbar[kPaddedElements], half_c_w[kPaddedElements],
+        twist[kPaddedElements];
   };
   struct BladeResult;
   struct InflowField;
@@ -223,6 +246,7 @@ class RotorModel {
   double k_delta3_ = 0.0;
   int n_el_ = 0;
   std::array<Element, kRotorMaxElements> el_{};
+  ElementArrays el_soa_{};
   std::array<double, kRotorMaxBlades> blade_cos_{}, blade_sin_{};  //!< cos/sin(2 pi k / N)
   std::array<double, kMaxAzimuth> station_cos_{}, station_sin_{};  //!< cos/sin(2 pi j / n_azimuth)
   rotor_detail::SectionLookup lookup_;  //!< inlined airfoil lookup (built from p_.airfoil)
@@ -239,6 +263,13 @@ double solve_glauert_inflow(double ct, double mu, double lambda_c);
 //! exact monotonic pieces of eq. 12), so the result does not depend on the guess.
 double solve_glauert_inflow(double ct, double mu, double lambda_c, double guess);
 
+//! Weight of the forward-flight form of the `paper` inflow at advance ratio mu: 0 up to mu = 0.10,
+//! 1 from mu = 0.20 (the paper switches to Drees at mu = 0.15), smoothstep (C1) in between.
+double paper_inflow_blend(double mu);
+//! Effective induced-velocity factor of Prandtl's tip loss in axial flight: 1/B with the tip-loss
+//! factor B = 1 - sqrt(2 CT)/N (Prandtl's approximation of eq. 16 integrated over the blade;
+//! Leishman, Principles of Helicopter Aerodynamics, 2nd ed., sec. 3.3.8), B bounded to [0.8, 1].
+double tip_loss_induced_factor(double ct, int n_blades);
 //! Prandtl tip-loss factor (eq. 16) F = (2/pi) acos(exp(-N (1 - rbar) / (2 rbar phi))), phi [rad] > 0.
 double prandtl_tip_loss(int n_blades, double rbar, double phi);
 

@@ -225,8 +225,9 @@ double percentile(const std::vector<double>& v, double p) {
   return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
 }
 
-Study read_study(const ConfigNode& root) {
+Study read_study(const ConfigNode& root, const ModelRegistry& models) {
   Study s;
+  s.models = &models;
   std::optional<ConfigNode> disp;
   std::optional<ConfigNode> scenario_opt;  // emplace, never assign (YAML::Node assignment writes through)
   scenario_opt.emplace(root);
@@ -260,7 +261,7 @@ Study read_study(const ConfigNode& root) {
   const ConfigNode& scenario = *scenario_opt;
   for (const auto& f : (*disp)["fields"].items(1)) s.fields.push_back(read_field(f, scenario));
   // The nominal scenario must load (a bad file is bad input, not N failed runs).
-  const Scenario nominal = load_scenario(scenario);
+  const Scenario nominal = load_scenario(scenario, models);
   s.nominal_duration = nominal.run.duration;
   History cols;
   cols.columns = {{"t", "s"}};
@@ -320,7 +321,7 @@ RunRecord run_one(const Study& s, std::size_t run) {
   for (std::size_t j = 0; j < s.fields.size(); ++j)
     edits.push_back({s.fields[j].file, s.fields[j].path, format_value(r.drawn[j], s.fields[j])});
   try {
-    const Scenario sc = load_scenario(load_file_with_edits(s.scenario_file, edits),
+    const Scenario sc = load_scenario(load_file_with_edits(s.scenario_file, edits), *s.models,
                                       [&edits](const fs::path& f) { return load_file_with_edits(f, edits); });
     const RunResult res = simulate(*sc.vehicle, sc.environment, sc.x0, sc.u0, sc.controllers, sc.run);
     r.simulated_s = res.t_final - sc.run.t0;
@@ -366,12 +367,13 @@ std::vector<std::size_t> schedule(const Study& s) {
   return order;
 }
 
-std::vector<RunRecord> run_all(const Study& s, unsigned threads) {
+std::vector<RunRecord> run_all(const Study& s, unsigned threads, const std::atomic<bool>* cancel) {
   const std::vector<std::size_t> order = schedule(s);
   std::vector<RunRecord> out(s.runs);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < order.size();) out[order[k]] = run_one(s, order[k]);
+    for (std::size_t k; !(cancel && cancel->load()) && (k = next.fetch_add(1)) < order.size();)
+      out[order[k]] = run_one(s, order[k]);
   };
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, s.runs))));
   std::vector<std::thread> pool;
@@ -538,11 +540,12 @@ nlohmann::json write_study(const Study& s, const std::vector<RunRecord>& runs, O
   return summary(s, runs);
 }
 
-nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyContext& ctx) {
-  const Study s = read_study(root);
+nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyContext& ctx, const ModelRegistry& models) {
+  const Study s = read_study(root, models);
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   const auto t0 = std::chrono::steady_clock::now();
-  const auto runs = run_all(s, threads);
+  const auto runs = run_all(s, threads, ctx.cancel);
+  if (ctx.cancelled()) return {};  // the caller writes nothing
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!ctx.quiet)
     std::fprintf(stderr, "fdyn: montecarlo %s: %zu runs on %u threads in %.2f s (%.2f runs/s)\n", s.name.c_str(),

@@ -23,6 +23,7 @@
 //! Run i's numbers come from a counter-based generator (sim/counter_rng.hpp) keyed by the master
 //! seed and counted by (i, field, draw): any split of the runs over threads or MPI ranks gives
 //! bit-identical results.
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -32,6 +33,7 @@
 
 #include "fdyn/io/config.hpp"
 #include "fdyn/sim/metrics.hpp"
+#include "fdyn/sim/model_registry.hpp"
 
 namespace fdyn::montecarlo {
 
@@ -65,6 +67,7 @@ struct Dispersion {
 };
 
 struct Study {
+  const ModelRegistry* models = nullptr;  //!< the vehicle and controller types (outlives the study)
   std::filesystem::path scenario_file;
   std::string name, description;
   std::uint64_t seed = 0;
@@ -83,7 +86,7 @@ struct Study {
 //! file (`scenario:` names the scenario; its own `dispersions:` and `metrics:` replace the
 //! scenario's). Checks
 //! every path against its file (error: InputError naming this file, the line and the path).
-Study read_study(const ConfigNode& root);
+Study read_study(const ConfigNode& root, const ModelRegistry& models);
 
 //! The values drawn for run `run` (one per field, in the field's unit).
 std::vector<double> draw(const Study& s, std::size_t run);
@@ -107,7 +110,9 @@ RunRecord run_one(const Study& s, std::size_t run);
 std::vector<std::size_t> schedule(const Study& s);
 
 //! Runs 0..N-1 on `threads` threads (dynamic distribution in schedule() order). Results by index.
-std::vector<RunRecord> run_all(const Study& s, unsigned threads);
+//! When `cancel` becomes true no further run starts (the records of runs not flown keep an
+//! empty stop_reason); the caller then writes nothing.
+std::vector<RunRecord> run_all(const Study& s, unsigned threads, const std::atomic<bool>* cancel = nullptr);
 
 //! A record as one line of text and back (for MPI): exact doubles.
 std::string encode(const RunRecord& r);
@@ -126,12 +131,13 @@ double percentile(const std::vector<double>& sorted, double p);
 
 }  // namespace fdyn::montecarlo
 
-#include "fdyn/io/output.hpp"
+#include "fdyn/output/output.hpp"
 #include "fdyn/sim/study.hpp"
 
 namespace fdyn::montecarlo {
 //! Writes runs.csv into `out` and returns the summary (the caller writes summary.json).
 nlohmann::json write_study(const Study& s, const std::vector<RunRecord>& runs, OutputDir& out);
-//! `study: montecarlo` for `fdyn run` / `fdyn batch` (all cores; sim/study.hpp).
-nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyContext& ctx);
+//! `study: montecarlo` for `fdyn run` / `fdyn batch` (all cores; sim/study.hpp); registered as a
+//! study type by the model registry (models/registry.cpp), which passes itself as `models`.
+nlohmann::json run_study(const ConfigNode& root, OutputDir& out, const StudyContext& ctx, const ModelRegistry& models);
 }  // namespace fdyn::montecarlo

@@ -1,25 +1,14 @@
 #include "fdyn/sim/scenario.hpp"
 #include "fdyn/sim/scenario_files.hpp"
 
-#include "fdyn/control/block_diagram.hpp"
-#include "fdyn/models/tiltrotor/tiltrotor_autopilot.hpp"
+#include "fdyn/analysis/trim_spec.hpp"
 #include "fdyn/env/disturbances.hpp"
 #include "fdyn/sim/schedule.hpp"
-#include "fdyn/models/tiltrotor/tiltrotor_trim.hpp"
 
 namespace fdyn {
 
-namespace {
-// Controller files dispatch on their `type:` (block_diagram by default).
-std::shared_ptr<const Controller> load_controller_file(const ConfigNode& file, const Vehicle& v,
-                                                       const std::optional<ConfigNode>& commands) {
-  if (file.string_or("type", "block_diagram") == "tiltrotor_autopilot") return load_tiltrotor_autopilot(file, v, commands);
-  return load_block_diagram(file, v, commands);
-}
-}  // namespace
-
 InitialCondition read_initial_condition(const ConfigNode& n) {
-  n.expect_keys({"position_g", "velocity_b", "velocity_g", "airspeed", "alpha", "beta", "attitude", "rates_b", "extra", "trim"});
+  n.expect_keys({"position_g", "velocity_b", "velocity_g", "airspeed", "alpha", "beta", "attitude", "rates_b", "rates_relative_to", "extra", "trim"});
   if (n.has("trim"))
     for (const char* k : {"velocity_b", "velocity_g", "airspeed", "alpha", "beta", "attitude", "rates_b"})
       if (n.has(k)) n[k].fail("no '" + std::string(k) + "' together with 'trim' (the trim sets the motion)");
@@ -47,13 +36,13 @@ InitialCondition read_initial_condition(const ConfigNode& n) {
   return ic;
 }
 
-Scenario load_scenario(const std::filesystem::path& file) { return load_scenario(ConfigNode::load_file(file)); }
-
-Scenario load_scenario(const ConfigNode& root) {
-  return load_scenario(root, [](const std::filesystem::path& f) { return ConfigNode::load_file(f); });
+Scenario load_scenario(const std::filesystem::path& file, const ModelRegistry& models) {
+  return load_scenario(ConfigNode::load_file(file), models);
 }
 
-Scenario load_scenario(const ConfigNode& root, const ScenarioFileReader& read) {
+Scenario load_scenario(const ConfigNode& root, const ModelRegistry& models) { return load_scenario(root, models, {}); }
+
+Scenario load_scenario(const ConfigNode& root, const ModelRegistry& models, const ScenarioFileReader& read) {
   root.expect_keys({"name", "description", "vehicle", "duration", "output_rate", "integrator", "environment",
                     "geo_origin", "initial", "inputs", "input_rate", "metrics", "stop_when", "disturbances", "controller",
                     "commands", "dispersions"});  // dispersions: for `fdyn montecarlo` (sim/montecarlo.hpp)
@@ -63,7 +52,7 @@ Scenario load_scenario(const ConfigNode& root, const ScenarioFileReader& read) {
   s.description = root.string_or("description", "");
   s.vehicle_file = root["vehicle"].path();
   try {
-    s.vehicle = load_vehicle(read(s.vehicle_file));
+    s.vehicle = read ? models.load_vehicle(read(s.vehicle_file)) : models.load_vehicle(s.vehicle_file);
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + "\n  (vehicle of scenario " + root["vehicle"].where() + ")");
   }
@@ -82,6 +71,25 @@ Scenario load_scenario(const ConfigNode& root, const ScenarioFileReader& read) {
     s.geo_origin.longitude_deg = (*g)["longitude"].in_range(-180.0, 180.0);
     s.geo_origin.altitude_m = g->number_or("altitude", 0.0, Dim::length);
   }
+  const auto env_node = root.get("environment");
+  const Earth earth = env_node && env_node->has("earth") ? read_earth((*env_node)["earth"]) : Earth{};
+  if (earth.round()) {  // round Earth: the vehicle flies in the Earth-centred frame (earth_centred.hpp)
+    if (env_node->has("gravity"))
+      (*env_node)["gravity"].fail("no gravity: with a round earth: (its gravitation is earth: {gravity: inverse_square | j2})");
+    const auto ini = root.get("initial");
+    const auto rel = ini ? ini->get("rates_relative_to") : std::nullopt;
+    const bool wrt_earth = rel && rel->choice({"inertial", "earth"}) == "earth";
+    try {
+      const ModelKit& kit = models.kit_of(*s.vehicle);
+      if (!kit.earth_centred)
+        throw InputError(std::string("vehicle type '") + kit.name + "' flies over a flat Earth only");
+      s.vehicle = kit.earth_centred(s.vehicle, earth, s.geo_origin, wrt_earth);
+    } catch (const InputError& e) {
+      (*env_node)["earth"].fail(e.what());
+    }
+  } else if (auto i = root.get("initial"); i && i->has("rates_relative_to")) {
+    (*i)["rates_relative_to"].fail("no rates_relative_to on a flat Earth (environment: earth: ...)");
+  }
   std::optional<ConfigNode> trim;  // initial: {trim: {...}} (vehicle trim hook, README.md)
   if (auto i = root.get("initial")) s.initial = read_initial_condition(*i), trim = i->get("trim");
   if (trim && trim->has("height")) s.initial.position_g.y() = (*trim)["height"].number(Dim::length);
@@ -93,8 +101,11 @@ Scenario load_scenario(const ConfigNode& root, const ScenarioFileReader& read) {
       root["initial"]["extra"][k].fail("the name of a state of vehicle '" + s.vehicle->name() + "' (" + list + ")");
     }
   if (s.environment.gravity.hold_initial_height) s.environment.gravity.reference_height = s.initial.position_g.y();
-  if (!s.environment.atmosphere.in_range(s.initial.position_g.y()))
+  if (!s.environment.atmosphere.in_range(s.initial.position_g.y())) {
+    if (trim && trim->has("height"))  // the height came from the trim block: name that field
+      (*trim)["height"].fail("a height inside the atmosphere model's range");
     root["initial"]["position_g"].fail("an initial height inside the atmosphere model's range");
+  }
   if (auto d = root.get("disturbances")) {
     DisturbanceDefaults dd;
     dd.altitude = s.initial.position_g.y();
@@ -109,19 +120,52 @@ Scenario load_scenario(const ConfigNode& root, const ScenarioFileReader& read) {
   }
   s.x0 = s.vehicle->initial_state(s.initial, s.environment);
   s.u0 = s.vehicle->default_input();
-  if (trim) scenario_trim(*s.vehicle, *trim, s.environment, s.initial.position_g, s.x0, s.u0);
+  if (trim) {  // the vehicle type's generic trim specification (analysis/trim_spec.hpp)
+    const ModelKit& kit = models.kit_of(*s.vehicle);
+    if (!kit.trim)
+      root["initial"]["trim"].fail(std::string("no 'trim': vehicle type '") + kit.name +
+                                   "' has no trim (set velocity/attitude/rates instead)");
+    TrimRequest req;
+    req.position_g = s.initial.position_g;
+    const VehicleTrim t = kit.trim->trim(*s.vehicle, s.environment, *trim, req);
+    if (!t.within_limits) throw InputError(trim->where() + ": " + t.message);
+    s.x0 = t.x;
+    s.u0 = t.u;
+  }
   const double input_period = 1.0 / (root.has("input_rate") ? root["input_rate"].in_range(1e-3, 1e5, Dim::frequency) : 100.0);
   if (auto in = root.get("inputs")) {
-    auto sched = std::make_shared<InputSchedule>(read_input_schedule(*in, *s.vehicle), input_period);
+    auto sched = std::make_shared<InputSchedule>(read_input_schedule(*in, *s.vehicle, s.u0), input_period);
     sched->apply(0.0, s.u0);
     s.controllers.push_back(sched);
   }
   if (root.has("commands") && !root.has("controller"))
     root["commands"].fail("no 'commands' without a 'controller'");
   if (auto c = root.get("controller"))
-    s.controllers.push_back(load_controller_file(read(c->path()), *s.vehicle, root.get("commands")));
+    s.controllers.push_back(
+        load_referenced(*c, "controller file", [&] {
+          return read ? models.load_controller(read(c->path()), *s.vehicle, root.get("commands"))
+                      : models.load_controller(c->path(), *s.vehicle, root.get("commands"));
+        }));
+  {  // sizes, before any computation (docs/testing.md, "Size caps")
+    const SizeLimits lim = SizeLimits::from_environment();
+    check_size(root["duration"], s.run.duration / s.run.output_period, lim.rows, "output rows (duration x output_rate)",
+               "FDYN_MAX_ROWS");
+    if (s.run.integrator.method == IntegratorSettings::Method::rk4)
+      check_size(root["duration"], s.run.duration / s.run.integrator.step, lim.samples, "integration steps", "FDYN_MAX_SAMPLES");
+    for (const auto& c : s.controllers)
+      check_size(root.has("controller") ? root["controller"] : root["duration"], s.run.duration / c->period(), lim.samples,
+                 "controller samples (duration / controller period)", "FDYN_MAX_SAMPLES");
+  }
   if (auto m = root.get("metrics")) {
     s.metrics = read_metrics(*m);
+    const auto mitems = (*m).items();
+    for (std::size_t i = 0; i < s.metrics.size(); ++i) {  // a window must overlap the run
+      const double t_end = s.run.t0 + s.run.duration;
+      if (mitems[i].has("from") && s.metrics[i].from >= t_end)
+        mitems[i]["from"].fail("a time before the end of the run (" + std::to_string(t_end) + " s)");
+      if (mitems[i].has("to") && s.metrics[i].to <= s.run.t0)
+        mitems[i]["to"].fail("a time after the start of the run (" + std::to_string(s.run.t0) + " s)");
+    }
     std::vector<Signal> cols = {{"t", "s"}};
     for (const auto& o : s.vehicle->outputs()) cols.push_back(o);
     for (const auto& c : s.controllers)

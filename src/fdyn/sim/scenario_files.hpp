@@ -5,13 +5,15 @@
 #include <filesystem>
 #include <functional>
 
+#include "fdyn/sim/model_registry.hpp"
 #include "fdyn/sim/scenario.hpp"
 
 namespace fdyn {
 
 //! Reads a file the scenario refers to (its vehicle, its controller).
 using ScenarioFileReader = std::function<ConfigNode(const std::filesystem::path&)>;
-//! load_scenario(root), reading the vehicle and controller files through `read`.
-Scenario load_scenario(const ConfigNode& root, const ScenarioFileReader& read);
+//! load_scenario(root, models), reading the vehicle and controller files through `read` (an
+//! empty function: straight from the disk).
+Scenario load_scenario(const ConfigNode& root, const ModelRegistry& models, const ScenarioFileReader& read);
 
 }  // namespace fdyn

@@ -2,17 +2,21 @@
 //! Studies: analyses that are more than one simulation (the high-alpha paper's set of runs,
 //! linearizations along them, trim maps ...). A study file has a top-level `study:` field naming
 //! its type; `fdyn run STUDY_FILE --out DIR` dispatches here.
+#include <atomic>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <vector>
 
 #include "fdyn/io/config.hpp"
-#include "fdyn/io/output.hpp"
+#include "fdyn/output/output.hpp"
 
 namespace fdyn {
 
 struct StudyContext {
   bool quiet = false;
+  //! Set (by SIGINT/SIGTERM) -> the study stops its runs early; the caller then writes nothing.
+  const std::atomic<bool>* cancel = nullptr;
+  bool cancelled() const { return cancel && cancel->load(); }
 };
 
 //! Runs the study described by `root`, writing its files through `out` (not committed by the
@@ -24,7 +28,6 @@ struct StudyType {
   const char* description;
   StudyRunner run;
 };
-//! Known study types (sim/study_registry.cpp: one line per type).
-const std::vector<StudyType>& study_types();
+//! Study types are registered in the model registry (sim/model_registry.hpp).
 
 }  // namespace fdyn
