@@ -1,8 +1,12 @@
 #!/usr/bin/python3
 """A small Monte Carlo study gives byte-identical runs.csv and summary.json however its runs are
-split: -j 1, -j 3 and, when given, `mpirun -n 2` (CTest: tests/scripts/montecarlo.cmake).
+split (CTest: tests/scripts/montecarlo.cmake):
 
-  check_montecarlo.py FDYN STUDY WORK_DIR [--mpirun MPIRUN]
+  check_montecarlo.py FDYN STUDY WORK_DIR                  -j 1 against -j 3
+  check_montecarlo.py FDYN STUDY WORK_DIR --mpirun MPIRUN  -j 1 against `mpirun -n 2`
+
+With --mpirun naming no program (CMake's MPIRUN-NOTFOUND), the test reports itself skipped
+(exit 77) and says what to install.
 """
 import argparse
 import filecmp
@@ -31,17 +35,23 @@ def main():
     ap.add_argument("work")
     ap.add_argument("--mpirun")
     a = ap.parse_args()
+    if a.mpirun is not None and not (os.path.isfile(a.mpirun) and os.access(a.mpirun, os.X_OK)):
+        print("SKIPPED: mpirun not found (%s); install openmpi-bin and libopenmpi-dev (scripts/deps.sh) "
+              "and reconfigure to compare the MPI split" % a.mpirun)
+        sys.exit(77)
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
     base = [a.fdyn, "montecarlo", a.study, "--no-figures"]
-    outs = {"j1": os.path.join(a.work, "j1"), "j3": os.path.join(a.work, "j3")}
+    outs = {"j1": os.path.join(a.work, "j1")}
     run(base + ["-j", "1", "--out", outs["j1"]])
-    run(base + ["-j", "3", "--out", outs["j3"]])
-    if a.mpirun:
+    if a.mpirun is None:
+        outs["j3"] = os.path.join(a.work, "j3")
+        run(base + ["-j", "3", "--out", outs["j3"]])
+    else:
         outs["mpi2"] = os.path.join(a.work, "mpi2")
         r = run([a.mpirun, "--allow-run-as-root", "--oversubscribe", "-n", "2"] + base + ["--out", outs["mpi2"]])
         if "2 MPI ranks" not in r.stderr:
-            fail("mpirun -n 2 did not run on 2 ranks (MPI not built in?): %s" % r.stderr)
+            fail("mpirun -n 2 did not run on 2 ranks (fdyn built without MPI? CMake needs libopenmpi-dev): %s" % r.stderr)
     for name in ("runs.csv", "summary.json"):
         ref = os.path.join(outs["j1"], name)
         for k, d in outs.items():
