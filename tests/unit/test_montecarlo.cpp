@@ -8,8 +8,9 @@
 #include "fdyn/io/errors.hpp"
 #include "fdyn/math/types.hpp"
 #include "fdyn/sim/counter_rng.hpp"
+#include "fdyn/models/registry.hpp"
 #include "fdyn/sim/montecarlo.hpp"
-#include "support/test_util.hpp"
+#include "../support/test_util.hpp"
 
 using namespace fdyn;
 namespace mc = fdyn::montecarlo;
@@ -18,7 +19,9 @@ namespace {
 std::filesystem::path fixture(const char* f) { return std::filesystem::path(FDYN_SOURCE_DIR) / "tests/fixtures/montecarlo" / f; }
 }  // namespace
 
-// Random123 (Salmon et al., SC'11) known-answer vectors for Philox4x32-10.
+// Known answers of Philox4x32-10 from the kat_vectors file of the Random123 distribution (D. E.
+// Shaw Research; the three "philox4x32 10" lines: counter, key -> output), the reference of
+// Salmon et al., "Parallel random numbers: as easy as 1, 2, 3", SC'11.
 TEST(MonteCarloRng, PhiloxKnownAnswers) {
   EXPECT_EQ(philox4x32_10({0, 0, 0, 0}, {0, 0}), (PhiloxCounter{0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}));
   EXPECT_EQ(philox4x32_10({0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff}, {0xffffffff, 0xffffffff}),
@@ -79,7 +82,7 @@ TEST(MonteCarloStats, WilsonIntervalAndPercentiles) {
 // analytic mean mu + sigma (phi(a) - phi(b)) / (Phi(b) - Phi(a)); uniform inside its bounds;
 // the sequence cycles with the run index.
 TEST(MonteCarloStudy, DrawsFollowTheirDistributions) {
-  mc::Study s = mc::read_study(ConfigNode::load_file(fixture("drop.yaml")));
+  mc::Study s = mc::read_study(ConfigNode::load_file(fixture("drop.yaml")), model_registry());
   ASSERT_EQ(s.fields.size(), 4u);
   EXPECT_DOUBLE_EQ(s.fields[2].nominal, 5.0);
   EXPECT_EQ(s.fields[2].unit, "kg");
@@ -105,7 +108,7 @@ TEST(MonteCarloStudy, DrawsFollowTheirDistributions) {
 // Each run flies its drawn values: final height = h0 + v0 T - g0 T^2 / 2 (drag-free body, RK4
 // exact for a quadratic; to 1e-6 m), for the drawn h0, v0 and duration T.
 TEST(MonteCarloStudy, RunsFlyTheirDrawnValues) {
-  const mc::Study s = mc::read_study(ConfigNode::load_file(fixture("drop.yaml")));
+  const mc::Study s = mc::read_study(ConfigNode::load_file(fixture("drop.yaml")), model_registry());
   const auto runs = mc::run_all(s, 1);
   ASSERT_EQ(runs.size(), 24u);
   for (const auto& r : runs) {
@@ -121,9 +124,25 @@ TEST(MonteCarloStudy, RunsFlyTheirDrawnValues) {
   EXPECT_EQ(j["all_limits"]["of"].get<std::size_t>(), 24u);
 }
 
+// A field of the controller file: the dispersed gain k of y = k * 1 is the run's logged output.
+TEST(MonteCarloStudy, ControllerFieldReachesTheController) {
+  const mc::Study s = mc::read_study(ConfigNode::load_file(fixture("controller_gain.yaml")), model_registry());
+  ASSERT_EQ(s.fields.size(), 1u);
+  EXPECT_EQ(s.fields[0].file.filename(), "gain.yaml");
+  EXPECT_DOUBLE_EQ(s.fields[0].nominal, 2.0);
+  const auto runs = mc::run_all(s, 2);
+  for (const auto& r : runs) {
+    ASSERT_FALSE(r.failed) << r.stop_reason;
+    EXPECT_GE(r.drawn[0], 1.0);
+    EXPECT_LE(r.drawn[0], 3.0);
+    EXPECT_NEAR(r.metrics[0], r.drawn[0], 1e-9 * r.drawn[0]) << "run " << r.index;
+    EXPECT_EQ(r.pass, r.drawn[0] <= 2.5);
+  }
+}
+
 // Bit-identical results whatever the number of threads (records compared without wall times).
 TEST(MonteCarloStudy, IndependentOfTheSplitOverThreads) {
-  const mc::Study s = mc::read_study(ConfigNode::load_file(fixture("drop.yaml")));
+  const mc::Study s = mc::read_study(ConfigNode::load_file(fixture("drop.yaml")), model_registry());
   const auto one = mc::run_all(s, 1), three = mc::run_all(s, 3);
   EXPECT_EQ(mc::runs_csv(s, one), mc::runs_csv(s, three));
   EXPECT_EQ(mc::summary(s, one).dump(), mc::summary(s, three).dump());
@@ -134,7 +153,7 @@ TEST(MonteCarloStudy, IndependentOfTheSplitOverThreads) {
 
 // A rejected value fails that run (recorded with the loader's message), not the study.
 TEST(MonteCarloStudy, RejectedValueFailsOnlyItsRun) {
-  const mc::Study s = mc::read_study(ConfigNode::load_file(fixture("bad_mass.yaml")));
+  const mc::Study s = mc::read_study(ConfigNode::load_file(fixture("bad_mass.yaml")), model_registry());
   const auto runs = mc::run_all(s, 2);
   std::size_t failed = 0;
   for (const auto& r : runs) {
@@ -157,7 +176,7 @@ TEST(MonteCarloStudy, RejectedValueFailsOnlyItsRun) {
 // A path naming no field: InputError naming the study file, the line and the path.
 TEST(MonteCarloStudy, BadPathNamesFileLineAndPath) {
   try {
-    mc::read_study(ConfigNode::load_file(fixture("bad_path.yaml")));
+    mc::read_study(ConfigNode::load_file(fixture("bad_path.yaml")), model_registry());
     FAIL() << "no error";
   } catch (const InputError& e) {
     const std::string m = e.what();
@@ -172,5 +191,5 @@ TEST(MonteCarloStudy, EditedValueKeepsItsLine) {
   const mc::ConfigEdits edits = {{fixture("body.yaml"), "mass_properties.mass", "-3 kg"}};
   const ConfigNode v = mc::load_file_with_edits(fixture("body.yaml"), edits);
   EXPECT_EQ(v["mass_properties"]["mass"].raw().Scalar(), "-3 kg");
-  EXPECT_NE(v["mass_properties"]["mass"].where().find("body.yaml:6"), std::string::npos);
+  EXPECT_NE(v["mass_properties"]["mass"].where().find("body.yaml:7"), std::string::npos) << v["mass_properties"]["mass"].where();
 }
