@@ -18,7 +18,7 @@ export function passCell(pass) {
 
 // Top-level scalars a reader looks for first, in this order, with labels.
 const KEY = [
-  ['stop_reason', 'stop reason'], ['metrics_pass', 'every metric within its limit'], ['simulated_time_s', 'simulated time (s)'],
+  ['status', 'status'], ['stop_reason', 'stop reason'], ['metrics_pass', 'every metric within its limit'], ['simulated_time_s', 'simulated time (s)'],
   ['wall_time_s', 'wall time (s)'], ['real_time_factor', 'real-time factor'], ['integrator', 'integrator'],
   ['steps', 'steps'], ['rejected_steps', 'rejected steps'], ['interrupted', 'interrupted'],
 ];
@@ -26,7 +26,9 @@ const KEY = [
 export function buildResult(app, s, toc) {
   const sec = el('section', { class: 'group', id: 'summary' });
   sec.append(el('h2', { text: 'Result' }));
-  const metrics = s.metrics && typeof s.metrics === 'object' ? Object.entries(s.metrics) : [];
+  // A metric is {value, unit, limit_min, limit_max, pass, ...} (fdyn run) or a bare number.
+  const metrics = s.metrics && typeof s.metrics === 'object'
+    ? Object.entries(s.metrics).map(([k, m]) => [k, m && typeof m === 'object' ? m : { value: m }]) : [];
   if (metrics.length) {
     const t = el('table', { class: 'data', id: 'metrics' });
     t.append(el('caption', { text: 'Metrics' }));
