@@ -51,8 +51,21 @@ export function buildMonteCarlo(app, s, toc) {
   const row = ([name, m]) => [name, limitText(m), m.limit ? `${m.limit.pass} / ${m.limit.of}` : '—', m.limit ? pct(m.limit.rate) : '—',
     m.limit ? `${pct(m.limit.ci95[0])} – ${pct(m.limit.ci95[1])}` : '—', m.mean, m.std, m.p1, m.p5, m.p50, m.p95, m.p99, m.unit || ''];
   const cols = ['metric', 'limit', 'within', 'pass rate', '95 % interval (Wilson)', 'mean', 'std', 'p1', 'p5', 'p50', 'p95', 'p99', 'unit'];
-  if (limited.length) sec.append(table('Metrics with limits', cols, limited.map(row)));
-  if (free.length) sec.append(table('Other metrics', cols, free.map(row)));
+  // The figures `fdyn plot` draws for each metric (tools/plot/fdyn_plot.py names them so).
+  const safe = (n) => n.replace(/[^A-Za-z0-9_.-]+/g, '_');
+  const withFigures = (title, list) => {
+    const t = table(title, [...cols, 'figures'], list.map(row));
+    const trs = t.querySelectorAll('tbody tr');
+    list.forEach(([name], i) => {
+      const td = el('td');
+      td.append(el('a', { href: `figures/mc_hist_${safe(name)}.png`, text: 'histogram' }), ' · ',
+        el('a', { href: `figures/mc_scatter_${safe(name)}.png`, text: 'vs drawn values' }));
+      if (trs[i]) trs[i].append(td);
+    });
+    return t;
+  };
+  if (limited.length) sec.append(withFigures('Metrics with limits', limited));
+  if (free.length) sec.append(withFigures('Other metrics', free));
   sec.append(el('p', { class: 'note' }, 'Files: ', el('a', { href: 'runs.csv', text: 'runs.csv' }), ' (one row per run) · ',
     el('a', { href: 'summary.json', text: 'summary.json' }), ' · ', el('a', { href: 'figures/', text: 'figures/' }),
     ' (histograms, metric vs drawn value; fdyn plot)'));
