@@ -11,6 +11,7 @@ block between <!-- montecarlo-bench:begin --> and <!-- montecarlo-bench:end --> 
 import argparse
 import os
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -21,13 +22,17 @@ BEGIN, END = "<!-- montecarlo-bench:begin -->", "<!-- montecarlo-bench:end -->"
 
 
 def measure(cmd):
+    """(wall s, runs/s as fdyn reports them, CPU s of the processes)."""
+    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     r = subprocess.run(cmd, capture_output=True, text=True)
+    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (c1.ru_utime - c0.ru_utime) + (c1.ru_stime - c0.ru_stime)
     if r.returncode != 0:
         sys.exit("bench: %s failed:\n%s" % (" ".join(cmd), r.stderr))
     m = re.search(r"in ([0-9.e+-]+) s = ([0-9.e+-]+) runs/s", r.stderr)
     if not m:
         sys.exit("bench: no runs/s in the output of %s:\n%s" % (" ".join(cmd), r.stderr))
-    return float(m.group(1)), float(m.group(2))
+    return float(m.group(1)), float(m.group(2)), cpu
 
 
 def main():
@@ -47,19 +52,24 @@ def main():
                             [mpirun, "--allow-run-as-root", "--oversubscribe", "-n", str(n)] + base))
     rows = []
     ref = None
+    load0 = os.getloadavg()[0]
     try:
         for kind, label, cmd in configs:
-            wall, rps = measure(cmd + ["--out", os.path.join(work, re.sub(r"\W+", "_", label))])
+            l0 = os.getloadavg()[0]
+            wall, rps, cpu = measure(cmd + ["--out", os.path.join(work, re.sub(r"\W+", "_", label))])
             ref = ref or rps
-            rows.append("| %s | `%s` | %d | %.2f | %.2f | %.2f× |" % (kind, label, a.runs, wall, rps, rps / ref))
+            rows.append("| %s | `%s` | %d | %.2f | %.3f | %.2f× | %.1f | %.1f → %.1f |" %
+                        (kind, label, a.runs, wall, rps, rps / ref, cpu, l0, os.getloadavg()[0]))
             print(rows[-1], flush=True)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     cpu = os.cpu_count()
     load = os.getloadavg()[0]
-    t = ("Study `%s`, %d runs, %d cores, load average %.1f at the end of the run.\n\n"
-         "| split | command | runs | wall [s] | runs/s | speed-up vs -j 1 |\n|---|---|---|---|---|---|\n" %
-         (os.path.relpath(a.study, ROOT), a.runs, cpu, load)) + "\n".join(rows)
+    t = ("Study `%s`, %d runs, %d cores shared with other work: 1-minute load average %.1f before, %.1f after "
+         "(a load above the core count means the speed-ups understate what an idle machine gives).\n\n"
+         "| split | command | runs | wall [s] | runs/s | speed-up vs -j 1 | CPU [s] | load average (start → end) |\n"
+         "|---|---|---|---|---|---|---|---|\n" %
+         (os.path.relpath(a.study, ROOT), a.runs, cpu, load0, load)) + "\n".join(rows)
     print(t)
     if a.update_docs:
         doc = os.path.join(ROOT, "docs", "montecarlo.md")

@@ -7,7 +7,7 @@
 # 80 kg passenger of the air taxi's four), cut at +/- 10 %; centre of mass 28 % MAC +/- 2 % MAC
 # (1 sigma, payload placement), cut at 24-32 % MAC; a fresh turbulence seed per run.
 # Limits: those of data/scenarios/tiltrotor_case5_hover_climb.yaml (the still-air case).
-# 200 runs of 70 s: about 1 minute of CPU (docs/montecarlo.md).
+# 200 runs of 70 s: 75 s of CPU (measured, 2 threads; docs/montecarlo.md).
 study: montecarlo
 name: montecarlo_case5_hover_climb
 description: "Paper 000 case 5 in light turbulence: 200 runs with dispersed mass, CG and turbulence seed"

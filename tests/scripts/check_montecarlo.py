@@ -47,6 +47,18 @@ def main():
     if a.mpirun is None:
         outs["j3"] = os.path.join(a.work, "j3")
         run(base + ["-j", "3", "--out", outs["j3"]])
+        # a dispersion path naming no field: exit 2, the message names the study file and line,
+        # the vehicle file and the path; nothing written
+        bad = os.path.join(os.path.dirname(a.study), "bad_path.yaml")
+        bad_out = os.path.join(a.work, "bad")
+        r = subprocess.run([a.fdyn, "montecarlo", bad, "--out", bad_out], capture_output=True, text=True, timeout=60)
+        if r.returncode != 2:
+            fail("bad path: exit %d, expected 2: %s" % (r.returncode, r.stderr))
+        for word in ("bad_path.yaml:10", "body.yaml", "mass_properties.mas"):
+            if word not in r.stderr:
+                fail("bad path: the message does not name %s: %s" % (word, r.stderr))
+        if os.path.exists(bad_out):
+            fail("bad path: %s was created" % bad_out)
     else:
         outs["mpi2"] = os.path.join(a.work, "mpi2")
         r = run([a.mpirun, "--allow-run-as-root", "--oversubscribe", "-n", "2"] + base + ["--out", outs["mpi2"]])
