@@ -4,7 +4,7 @@
     build/fdyn batch data/studies/montecarlo_*.yaml --out out      # or scripts/run-all.sh
     scripts/montecarlo-results.py out [--update-docs]
 
-Reads OUT/<study>/summary.json for every data/studies/montecarlo_*.yaml and prints, per study,
+Reads OUT/<study>/summary.json (a study run with its own `--out OUT/<study>` works the same) for every data/studies/montecarlo_*.yaml and prints, per study,
 the pass rate of each limited metric with its Wilson 95 % interval, and the rate of runs that met
 every limit. With --update-docs the table replaces the block between the markers
 <!-- montecarlo-results:begin --> and <!-- montecarlo-results:end --> in docs/montecarlo.md.
@@ -29,7 +29,8 @@ def lim(m):
         p.append("≥ %g" % m["limit_min"])
     if "limit_max" in m:
         p.append("≤ %g" % m["limit_max"])
-    return ", ".join(p) + (" " + m["unit"] if m.get("unit") else "")
+    unit = m.get("unit", "")
+    return ", ".join(p) + (" " + unit if unit not in ("", "-", "1") else "")
 
 
 def table(out):
