@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "fdyn/io/errors.hpp"
+#include "cmd_montecarlo.hpp"
 #include "results_commands.hpp"
 #include "run_output.hpp"
 
@@ -79,6 +80,12 @@ int run(const Options& o) {
 }
 
 }  // namespace
+
+int plot_folder(const std::string& dir) {
+  Options o;
+  o.dir = dir;
+  return run(o);
+}
 
 void register_plot(CLI::App& app, Action& action) {
   auto opt = std::make_shared<Options>();

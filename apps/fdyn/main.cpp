@@ -2,6 +2,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "cmd_montecarlo.hpp"
 #include "commands.hpp"
 #include "fdyn/io/config.hpp"
 #include "fdyn/io/errors.hpp"
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("fdyn ") + FDYN_VERSION);
   app.require_subcommand(1);
   Action action;
-  for (Registrar r : {&register_run, &register_batch, &register_rotor, &register_trim, &register_results, &register_compare}) r(app, action);
+  for (Registrar r : {&register_run, &register_batch, &register_montecarlo, &register_rotor, &register_trim, &register_results, &register_compare}) r(app, action);
   // Extra sub-commands of the vehicle types (e.g. the tiltrotor's trim-map), from their kits.
   for (const auto& kit : fdyn::model_registry().vehicles())
     if (kit.commands) kit.commands(app, action, fdyn::CommandContext{&fdyn::cli::interrupt_flag()});

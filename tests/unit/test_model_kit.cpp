@@ -58,9 +58,8 @@ class ConstantForce final : public Controller {
   std::vector<Signal> none_;
 };
 
-std::shared_ptr<const Controller> load_constant_force(const std::filesystem::path& file, const Vehicle&,
+std::shared_ptr<const Controller> load_constant_force(const ConfigNode& n, const Vehicle&,
                                                       const std::optional<ConfigNode>&) {
-  const ConfigNode n = ConfigNode::load_file(file);
   n.expect_keys({"type", "force"});
   return std::make_shared<ConstantForce>(n["force"].number(Dim::force));
 }

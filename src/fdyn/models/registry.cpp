@@ -3,8 +3,16 @@
 #include "fdyn/models/registry.hpp"
 
 #include "fdyn/io/errors.hpp"
+#include "fdyn/sim/montecarlo.hpp"
 
 namespace fdyn {
+
+namespace {
+// `study: montecarlo` (sim/montecarlo.hpp), flying the shipped models.
+nlohmann::json montecarlo_study(const ConfigNode& root, OutputDir& out, const StudyContext& ctx) {
+  return montecarlo::run_study(root, out, ctx, model_registry());
+}
+}  // namespace
 
 const ModelRegistry& model_registry() {
   static const ModelRegistry registry(
@@ -15,6 +23,7 @@ const ModelRegistry& model_registry() {
       },
       {
           high_alpha_study_type(),
+          {"montecarlo", "one scenario flown N times with dispersed fields (docs/montecarlo.md)", &montecarlo_study},
       });
   return registry;
 }

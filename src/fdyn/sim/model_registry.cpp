@@ -80,13 +80,17 @@ VehiclePtr ModelRegistry::load_vehicle(const ConfigNode& root) const {
 std::shared_ptr<const Controller> ModelRegistry::load_controller(const std::filesystem::path& file,
                                                                  const Vehicle& vehicle,
                                                                  const std::optional<ConfigNode>& commands) const {
-  const ConfigNode root = ConfigNode::load_file(file);
+  return load_controller(ConfigNode::load_file(file), vehicle, commands);
+}
+
+std::shared_ptr<const Controller> ModelRegistry::load_controller(const ConfigNode& root, const Vehicle& vehicle,
+                                                                 const std::optional<ConfigNode>& commands) const {
   const std::string type = root.is_map() ? root.string_or("type", "block_diagram") : "block_diagram";
-  if (type == "block_diagram") return load_block_diagram_file(file, vehicle, commands);
+  if (type == "block_diagram") return load_block_diagram(root, vehicle, commands);
   std::vector<std::string> names{"block_diagram"};
   for (const auto& k : vehicles_)
     for (const auto& c : k.controllers) {
-      if (type == c.type) return c.load(file, vehicle, commands);
+      if (type == c.type) return c.load(root, vehicle, commands);
       names.push_back(c.type);
     }
   throw InputError(root["type"].where() + ": field 'type': unknown controller type '" + type + "'" +

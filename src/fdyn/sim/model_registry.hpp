@@ -41,6 +41,9 @@ class ModelRegistry {
   //! `type: block_diagram`) or a controller type of any kit. Throws InputError.
   std::shared_ptr<const Controller> load_controller(const std::filesystem::path& file, const Vehicle& vehicle,
                                                     const std::optional<ConfigNode>& commands) const;
+  //! The same for a parsed controller file (e.g. one with dispersed values, sim/montecarlo.hpp).
+  std::shared_ptr<const Controller> load_controller(const ConfigNode& root, const Vehicle& vehicle,
+                                                    const std::optional<ConfigNode>& commands) const;
 
  private:
   std::vector<ModelKit> vehicles_;

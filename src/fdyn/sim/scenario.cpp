@@ -1,4 +1,5 @@
 #include "fdyn/sim/scenario.hpp"
+#include "fdyn/sim/scenario_files.hpp"
 
 #include "fdyn/analysis/trim_spec.hpp"
 #include "fdyn/env/disturbances.hpp"
@@ -39,17 +40,19 @@ Scenario load_scenario(const std::filesystem::path& file, const ModelRegistry& m
   return load_scenario(ConfigNode::load_file(file), models);
 }
 
-Scenario load_scenario(const ConfigNode& root, const ModelRegistry& models) {
+Scenario load_scenario(const ConfigNode& root, const ModelRegistry& models) { return load_scenario(root, models, {}); }
+
+Scenario load_scenario(const ConfigNode& root, const ModelRegistry& models, const ScenarioFileReader& read) {
   root.expect_keys({"name", "description", "vehicle", "duration", "output_rate", "integrator", "environment",
                     "geo_origin", "initial", "inputs", "input_rate", "metrics", "stop_when", "disturbances", "controller",
-                    "commands"});
+                    "commands", "dispersions"});  // dispersions: for `fdyn montecarlo` (sim/montecarlo.hpp)
   Scenario s;
   s.file = root.file();
   s.name = root.string_or("name", root.file().stem().string());
   s.description = root.string_or("description", "");
   s.vehicle_file = root["vehicle"].path();
   try {
-    s.vehicle = models.load_vehicle(s.vehicle_file);
+    s.vehicle = read ? models.load_vehicle(read(s.vehicle_file)) : models.load_vehicle(s.vehicle_file);
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + "\n  (vehicle of scenario " + root["vehicle"].where() + ")");
   }
@@ -139,7 +142,10 @@ Scenario load_scenario(const ConfigNode& root, const ModelRegistry& models) {
     root["commands"].fail("no 'commands' without a 'controller'");
   if (auto c = root.get("controller"))
     s.controllers.push_back(
-        load_referenced(*c, "controller file", [&] { return models.load_controller(c->path(), *s.vehicle, root.get("commands")); }));
+        load_referenced(*c, "controller file", [&] {
+          return read ? models.load_controller(read(c->path()), *s.vehicle, root.get("commands"))
+                      : models.load_controller(c->path(), *s.vehicle, root.get("commands"));
+        }));
   {  // sizes, before any computation (docs/testing.md, "Size caps")
     const SizeLimits lim = SizeLimits::from_environment();
     check_size(root["duration"], s.run.duration / s.run.output_period, lim.rows, "output rows (duration x output_rate)",

@@ -34,8 +34,8 @@ using VehicleLoader = VehiclePtr (*)(const ConfigNode& root);
 struct ControllerType {
   const char* type;         //!< the `type:` value, e.g. "tiltrotor_autopilot"
   const char* description;  //!< one line for docs and error messages
-  //! Loads the controller file for `vehicle`; `commands` is the scenario's `commands:` block.
-  std::shared_ptr<const Controller> (*load)(const std::filesystem::path& file, const Vehicle& vehicle,
+  //! Loads the (parsed) controller file for `vehicle`; `commands` is the scenario's `commands:` block.
+  std::shared_ptr<const Controller> (*load)(const ConfigNode& root, const Vehicle& vehicle,
                                             const std::optional<ConfigNode>& commands);
 };
 
