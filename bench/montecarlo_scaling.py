@@ -18,6 +18,8 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from docblock import replace_block  # noqa: E402
 BEGIN, END = "<!-- montecarlo-bench:begin -->", "<!-- montecarlo-bench:end -->"
 
 
@@ -73,12 +75,7 @@ def main():
     print(t)
     if a.update_docs:
         doc = os.path.join(ROOT, "docs", "montecarlo.md")
-        text = open(doc, encoding="utf-8").read()
-        i, j = text.index(BEGIN), text.index(END)
-        text = text[:i + len(BEGIN)] + "\n" + t + "\n" + text[j:]
-        with open(doc + ".tmp", "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(doc + ".tmp", doc)
+        replace_block(doc, BEGIN, END, t)
         print("updated " + doc)
 
 

@@ -16,6 +16,8 @@ import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from docblock import replace_block  # noqa: E402
 BEGIN, END = "<!-- montecarlo-results:begin -->", "<!-- montecarlo-results:end -->"
 
 
@@ -71,12 +73,7 @@ def main():
         print(t)
         return
     doc = os.path.join(ROOT, "docs", "montecarlo.md")
-    text = open(doc, encoding="utf-8").read()
-    i, j = text.index(BEGIN), text.index(END)
-    text = text[:i + len(BEGIN)] + "\n" + t + "\n" + text[j:]
-    with open(doc + ".tmp", "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(doc + ".tmp", doc)
+    replace_block(doc, BEGIN, END, t)
     print("updated " + doc)
 
 

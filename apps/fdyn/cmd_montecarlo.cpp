@@ -129,12 +129,16 @@ int run(const Options& o) {
     rank = mpi->rank, size = mpi->size;
   }
 #endif
-  (void)rank;
   mc::Study s = mc::read_study(root, model_registry());  // every rank reads and checks the same files
   if (o.runs) s.runs = o.runs;
   if (o.seed_set) s.seed = o.seed;
   const fs::path out_dir = o.out.empty() ? fs::path("out") / fs::path(o.file).stem() : fs::path(o.out);
   const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  OutputDir out(out_dir);
+  out.set_force(o.force);
+  out.protect(o.file);
+  out.protect(s.scenario_file);
+  if (rank == 0) out.prepare();  // a refused folder before the runs, not after them
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<mc::RunRecord> runs;
 #ifdef FDYN_HAVE_MPI
@@ -155,10 +159,6 @@ int run(const Options& o) {
     std::cerr << "fdyn: interrupted; no result files written (" << out_dir.string() << " unchanged)\n";
     return kInterrupted;
   }
-  OutputDir out(out_dir);
-  out.set_force(o.force);
-  out.protect(o.file);
-  out.protect(s.scenario_file);
   nlohmann::json summary = mc::write_study(s, runs, out);
   out.write_json("summary.json", summary);
   out.commit();

@@ -59,6 +59,16 @@ def main():
                 fail("bad path: the message does not name %s: %s" % (word, r.stderr))
         if os.path.exists(bad_out):
             fail("bad path: %s was created" % bad_out)
+        # a foreign, non-empty output folder: refused (exit 2) before the runs, and left as it was
+        foreign = os.path.join(a.work, "foreign")
+        os.makedirs(foreign)
+        with open(os.path.join(foreign, "notes.txt"), "w") as f:
+            f.write("not fdyn's\n")
+        r = subprocess.run(base + ["--runs", "1000000", "--out", foreign], capture_output=True, text=True, timeout=60)
+        if r.returncode != 2 or "not an fdyn output folder" not in r.stderr:
+            fail("foreign folder: exit %d, expected 2 naming the folder: %s" % (r.returncode, r.stderr))
+        if sorted(os.listdir(foreign)) != ["notes.txt"]:
+            fail("foreign folder: its contents changed: %s" % os.listdir(foreign))
     else:
         outs["mpi2"] = os.path.join(a.work, "mpi2")
         r = run([a.mpirun, "--allow-run-as-root", "--oversubscribe", "-n", "2"] + base + ["--out", outs["mpi2"]])

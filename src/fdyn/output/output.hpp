@@ -43,6 +43,10 @@ class OutputDir {
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
+  //! Checks the folder now (created if missing, refused if foreign or locked) and takes its
+  //! lock, so that a long computation does not find a refused folder only at its end; the first
+  //! write does the same otherwise.
+  void prepare() { open(); }
   //! Writes `name` (relative to the folder, may contain sub-folders) via `writer(stream)`.
   void write(const std::string& name, const std::function<void(std::ostream&)>& writer);
   void write_text(const std::string& name, const std::string& text);
