@@ -38,9 +38,14 @@ int run_lin(const LinArgs& a) {
   for (const auto& name : o.outputs)
     if (t.vehicle->output_index(name) < 0) throw InputError("--outputs: unknown output '" + name + "'");
   TrimRequest req;
+  req.cancel = &interrupt_flag();
   req.load_form = t.spec->linearization_load_form();
   const Environment env = read_environment_file(a.environment);
   const VehicleTrim r = t.spec->trim(*t.vehicle, env, cond, req);
+  if (interrupted()) {
+    std::cerr << "fdyn linearize: interrupted; nothing written\n";
+    return kInterrupted;
+  }
   if (!r.converged) {
     std::cerr << "fdyn linearize: " << r.message << "\n";
     return kNumerical;

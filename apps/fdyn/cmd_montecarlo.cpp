@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <thread>
@@ -17,6 +18,7 @@
 #include "fdyn/models/registry.hpp"
 #include "fdyn/output/output.hpp"
 #include "fdyn/sim/montecarlo.hpp"
+#include "progress.hpp"
 #include "results_commands.hpp"
 #include "run_output.hpp"
 
@@ -68,18 +70,25 @@ constexpr int kTagResult = 1;  // worker -> 0: a record (empty: first request)
 constexpr int kTagWork = 2;    // 0 -> worker: a run index, or -1 when there is none left
 
 // Rank 0: hands out `order` to the other ranks and to one local thread; returns records by index.
-std::vector<mc::RunRecord> mpi_master(const mc::Study& s, int size) {
+std::vector<mc::RunRecord> mpi_master(const mc::Study& s, int size, const std::function<void(std::size_t)>& progress) {
   const std::vector<std::size_t> order = mc::schedule(s);
   std::vector<mc::RunRecord> out(s.runs);
   std::mutex m;
-  std::size_t next = 0;
+  std::size_t next = 0, done = 0;
   auto take = [&]() -> long long {
     std::lock_guard<std::mutex> lock(m);
     if (interrupted()) return -1;  // SIGINT/SIGTERM: no further run starts
     return next < order.size() ? static_cast<long long>(order[next++]) : -1;
   };
+  auto finished = [&] {
+    std::lock_guard<std::mutex> lock(m);
+    progress(++done);
+  };
   std::thread local([&] {
-    for (long long i; (i = take()) >= 0;) out[static_cast<std::size_t>(i)] = mc::run_one(s, static_cast<std::size_t>(i));
+    for (long long i; (i = take()) >= 0;) {
+      out[static_cast<std::size_t>(i)] = mc::run_one(s, static_cast<std::size_t>(i));
+      finished();
+    }
   });
   int active = size - 1;
   std::string buf;
@@ -98,6 +107,7 @@ std::vector<mc::RunRecord> mpi_master(const mc::Study& s, int size) {
     if (len > 0) {
       mc::RunRecord r = mc::decode(buf);
       out[r.index] = std::move(r);
+      finished();
     }
     long long i = take();
     MPI_Send(&i, 1, MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
@@ -139,6 +149,8 @@ int run(const Options& o) {
   out.protect(o.file);
   out.protect(s.scenario_file);
   if (rank == 0) out.prepare();  // a refused folder before the runs, not after them
+  Progress bar(!o.quiet && rank == 0, static_cast<double>(s.runs), 0.0, Progress::Counts::runs);
+  const auto progress = [&bar](std::size_t done) { bar.update(static_cast<double>(done)); };
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<mc::RunRecord> runs;
 #ifdef FDYN_HAVE_MPI
@@ -147,10 +159,11 @@ int run(const Options& o) {
       mpi_worker(s);
       return kOk;
     }
-    runs = mpi_master(s, size);
+    runs = mpi_master(s, size, progress);
   } else
 #endif
-    runs = mc::run_all(s, threads, &interrupt_flag());
+    runs = mc::run_all(s, threads, &interrupt_flag(), progress);
+  bar.finish();
 #ifdef FDYN_HAVE_MPI
   mpi.reset();  // MPI_Finalize before the files, the report and the figures (a forked python)
 #endif

@@ -77,6 +77,7 @@ int run_trim(const TrimArgs& a) {
   const TrimTarget t = load_trim_target(a.file);
   const ConfigNode cond = condition_node(a.cond);
   TrimRequest req;
+  req.cancel = &interrupt_flag();  // Ctrl-C stops the solver at its next iteration
   req.load_form = a.load_form;
   if (a.trace)
     req.trace = [](const TrimIterate& it, const std::vector<std::string>& names) {

@@ -31,10 +31,20 @@ std::string duration(double s) {
     std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600, (static_cast<int>(s) % 3600) / 60);
   return buf;
 }
+
+// "[####....]" + tail, the bar as wide as fits in `width` columns (at most 40, none below 5).
+std::string with_bar(const std::string& tail, int tail_cols, double frac, int width) {
+  const int bar = std::max(0, std::min(40, width - tail_cols - 3));
+  if (bar < 5) return tail;
+  const int fill = static_cast<int>(std::lround(frac * bar));
+  return "[" + std::string(static_cast<std::size_t>(fill), '#') + std::string(static_cast<std::size_t>(bar - fill), '.') + "]" +
+         tail;
+}
 }  // namespace
 
-Progress::Progress(bool enabled, double t_end, double t_start)
+Progress::Progress(bool enabled, double t_end, double t_start, Counts counts)
     : enabled_(enabled && isatty(STDERR_FILENO) && t_end > t_start),
+      counts_(counts),
       t_start_(t_start),
       t_end_(t_end),
       start_(Clock::now()),
@@ -51,19 +61,23 @@ std::string Progress::format(double t_sim, double t_start, double t_end, double 
   char tail[128];
   std::snprintf(tail, sizeof tail, " %3.0f%%  t = %.1f/%.1f s  %.3g× real time  ETA %s", 100.0 * frac, t_sim, t_end,
                 rtf, duration(frac >= 1.0 ? 0.0 : eta).c_str());
-  std::string s(tail);
   // the multiplication sign is 2 bytes but 1 column
-  const int tail_cols = static_cast<int>(s.size()) - 1;
-  const int bar = std::max(0, std::min(40, width - tail_cols - 3));
-  if (bar >= 5) {
-    const int fill = static_cast<int>(std::lround(frac * bar));
-    s = "[" + std::string(static_cast<std::size_t>(fill), '#') + std::string(static_cast<std::size_t>(bar - fill), '.') + "]" + s;
-  }
-  return s;
+  return with_bar(tail, static_cast<int>(std::string(tail).size()) - 1, frac, width);
+}
+
+std::string Progress::format_runs(double done, double total, double elapsed, int width) {
+  const double frac = total > 0 ? std::clamp(done / total, 0.0, 1.0) : 1.0;
+  const double rate = elapsed > 0 ? done / elapsed : 0.0;  // runs per real second
+  const double eta = rate > 0 ? (total - done) / rate : NAN;
+  char tail[128];
+  std::snprintf(tail, sizeof tail, " %3.0f%%  %.0f/%.0f runs  %.3g runs/s  ETA %s", 100.0 * frac, done, total, rate,
+                duration(frac >= 1.0 ? 0.0 : eta).c_str());
+  return with_bar(tail, static_cast<int>(std::string(tail).size()), frac, width);
 }
 
 void Progress::draw(double t_sim, double elapsed) {
-  const std::string line = format(t_sim, t_start_, t_end_, elapsed, terminal_width() - 1);
+  const std::string line = counts_ == Counts::runs ? format_runs(t_sim, t_end_, elapsed, terminal_width() - 1)
+                                                   : format(t_sim, t_start_, t_end_, elapsed, terminal_width() - 1);
   std::fprintf(stderr, "\r%s\x1b[K", line.c_str());
   std::fflush(stderr);
   shown_ = true;

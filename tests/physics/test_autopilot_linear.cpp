@@ -65,11 +65,14 @@ TEST(AutopilotLinear, ClosedLoopStableWithMarginsAtAllDesignPoints) {
         documented = true;
         EXPECT_NEAR(std::stod(row[1]), r.max_real, 5e-4) << "docs/autopilot.md margins table is stale";
       }
-      if (row.size() == 7 && row[0] == dp.name)
-        for (const auto& m : r.margins)
-          if (m.active && m.effector == row[1])
+      if (row.size() == 7 && row[0] == dp.name) {
+        for (const auto& m : r.margins) {
+          if (m.active && m.effector == row[1]) {
             EXPECT_NEAR(std::stod(row[4]), m.phase_margin_deg, 2.0)
                 << m.effector << ": docs/autopilot.md margins table is stale";
+          }
+        }
+      }
     }
     EXPECT_TRUE(documented) << dp.name << " not in the margins table of docs/autopilot.md";
     int active = 0;

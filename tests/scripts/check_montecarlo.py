@@ -2,7 +2,8 @@
 """A small Monte Carlo study gives byte-identical runs.csv and summary.json however its runs are
 split (CTest: tests/scripts/montecarlo.cmake):
 
-  check_montecarlo.py FDYN STUDY WORK_DIR                  -j 1 against -j 3
+  check_montecarlo.py FDYN STUDY WORK_DIR                  -j 1 against -j 3 (and the index page,
+                                                           a bad path, a foreign output folder)
   check_montecarlo.py FDYN STUDY WORK_DIR --mpirun MPIRUN  -j 1 against `mpirun -n 2`
 
 With --mpirun naming no program (CMake's MPIRUN-NOTFOUND), the test reports itself skipped
@@ -59,6 +60,15 @@ def main():
                 fail("bad path: the message does not name %s: %s" % (word, r.stderr))
         if os.path.exists(bad_out):
             fail("bad path: %s was created" % bad_out)
+        # `fdyn index` over the study folders links each study's report and runs.csv and shows its
+        # pass rates
+        r = subprocess.run([a.fdyn, "index", a.work], capture_output=True, text=True, timeout=60)
+        if r.returncode != 0:
+            fail("fdyn index exited %d: %s" % (r.returncode, r.stderr))
+        html = open(os.path.join(a.work, "index.html"), encoding="utf-8").read()
+        for needle in ('href="j1/report.html"', 'href="j1/runs.csv"', 'href="j3/summary.json"', "% of runs"):
+            if needle not in html:
+                fail("index.html lacks %r" % needle)
         # a foreign, non-empty output folder: refused (exit 2) before the runs, and left as it was
         foreign = os.path.join(a.work, "foreign")
         os.makedirs(foreign)

@@ -17,6 +17,16 @@ TEST(Progress, FormatShowsTimeRateAndEta) {
   EXPECT_EQ(s.front(), '[');
 }
 
+TEST(Progress, StudyFormatShowsRunsRateAndEta) {
+  // 50 of 200 runs in 25 real seconds: 2 runs/s, 75 s to go.
+  const std::string s = Progress::format_runs(50.0, 200.0, 25.0, 100);
+  EXPECT_NE(s.find(" 25%"), std::string::npos) << s;
+  EXPECT_NE(s.find("50/200 runs"), std::string::npos) << s;
+  EXPECT_NE(s.find("2 runs/s"), std::string::npos) << s;
+  EXPECT_NE(s.find("ETA 1m15s"), std::string::npos) << s;
+  EXPECT_EQ(s.front(), '[');
+}
+
 TEST(Progress, NarrowTerminalDropsTheBar) {
   const std::string s = Progress::format(45.0, 0.0, 90.0, 1.0, 40);
   EXPECT_NE(s.front(), '[');

@@ -1,6 +1,7 @@
 // Levenberg-Marquardt trim solver on known nonlinear systems.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "fdyn/analysis/trim_solver.hpp"
@@ -25,6 +26,28 @@ TEST(TrimSolver, SolvesCircleHyperbola) {
   EXPECT_LE(t.residual_norm, 1e-12);
   EXPECT_GT(t.iterations, 0);
   EXPECT_TRUE(t.active_bounds.empty());
+}
+
+// A cancel flag set during the solve (here by the residual itself after a few evaluations, as a
+// signal handler would) stops the solver at its next iteration: not converged, "interrupted".
+TEST(TrimSolver, StopsWhenCancelled) {
+  std::atomic<bool> cancel{false};
+  int evaluations = 0;
+  TrimProblem p;
+  p.unknowns = {{"x", -1.2, -5, 5, 1}, {"y", 1.0, -5, 5, 1}};
+  p.residual_names = {"r1", "r2"};
+  p.residual = [&](const Vec& z, Vec& r) {
+    if (++evaluations == 6) cancel = true;  // during the first iteration
+    r.resize(2);
+    r << 10.0 * (z[1] - z[0] * z[0]), 1.0 - z[0];
+  };
+  TrimSettings s;
+  s.cancel = &cancel;
+  const TrimResult t = solve_trim(p, s);
+  EXPECT_FALSE(t.converged);
+  EXPECT_EQ(t.message.rfind("interrupted", 0), 0u) << t.message;
+  EXPECT_EQ(t.iterations, 1);  // the iteration under way ends, no further one starts
+  // Without the flag the same problem converges (SolvesRosenbrockFromFarAway).
 }
 
 // Rosenbrock's valley as a residual system r = (10 (y - x^2), 1 - x): root (1, 1) from far away.

@@ -75,6 +75,10 @@ TrimResult solve_trim(const TrimProblem& p, const TrimSettings& s) {
   auto at_upper = [&](int i) { return res.z[i] >= hi[i] - kBoundTol * sc[i]; };
   for (res.iterations = 0; res.iterations < s.max_iterations; ++res.iterations) {
     if (std::sqrt(f) <= s.tolerance) break;
+    if (s.cancel && s.cancel->load()) {
+      res.message = "interrupted";
+      break;
+    }
     // Central-difference Jacobian, one-sided at a bound.
     for (int j = 0; j < n; ++j) {
       const double h = s.fd_relative_step * std::max(std::abs(res.z[j]), sc[j]);

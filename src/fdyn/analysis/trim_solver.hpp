@@ -3,6 +3,7 @@
 //! Levenberg-Marquardt (Marquardt's diagonal scaling) with a backtracking line search on
 //! |r|^2 and projection onto the bounds. Works for any residual function, e.g. chosen state
 //! derivatives of a Vehicle as functions of chosen states and inputs.
+#include <atomic>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -47,6 +48,9 @@ struct TrimSettings {
   double lambda0 = 1e-6;          //!< initial damping
   //! Called after every accepted iteration (and once for the initial point); may be empty.
   std::function<void(const TrimIterate&)> trace;
+  //! Set (e.g. by SIGINT) -> the solver stops before its next iteration, not converged, with the
+  //! message "interrupted". May be null.
+  const std::atomic<bool>* cancel = nullptr;
   static constexpr double kCbrtEpsilonTrim = 6.0554544523933395e-06;
 };
 

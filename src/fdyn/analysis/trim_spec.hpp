@@ -32,6 +32,8 @@ struct TrimRequest {
   double tolerance = 1e-10;        //!< on the scaled residual norm
   //! Per-iteration trace of the solver (may be empty): the iterate and the residual names.
   std::function<void(const TrimIterate&, const std::vector<std::string>&)> trace;
+  //! Set -> the solver stops at its next iteration (a non-converged result). May be null.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 //! A trim of any vehicle type.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 #include "fdyn/io/errors.hpp"
@@ -367,13 +368,21 @@ std::vector<std::size_t> schedule(const Study& s) {
   return order;
 }
 
-std::vector<RunRecord> run_all(const Study& s, unsigned threads, const std::atomic<bool>* cancel) {
+std::vector<RunRecord> run_all(const Study& s, unsigned threads, const std::atomic<bool>* cancel,
+                               const std::function<void(std::size_t)>& progress) {
   const std::vector<std::size_t> order = schedule(s);
   std::vector<RunRecord> out(s.runs);
   std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex progress_mutex;
   auto work = [&] {
-    for (std::size_t k; !(cancel && cancel->load()) && (k = next.fetch_add(1)) < order.size();)
+    for (std::size_t k; !(cancel && cancel->load()) && (k = next.fetch_add(1)) < order.size();) {
       out[order[k]] = run_one(s, order[k]);
+      if (progress) {
+        const std::lock_guard lk(progress_mutex);
+        progress(++done);
+      }
+    }
   };
   threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(1, s.runs))));
   std::vector<std::thread> pool;

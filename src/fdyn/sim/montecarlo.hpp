@@ -26,6 +26,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -112,7 +113,9 @@ std::vector<std::size_t> schedule(const Study& s);
 //! Runs 0..N-1 on `threads` threads (dynamic distribution in schedule() order). Results by index.
 //! When `cancel` becomes true no further run starts (the records of runs not flown keep an
 //! empty stop_reason); the caller then writes nothing.
-std::vector<RunRecord> run_all(const Study& s, unsigned threads, const std::atomic<bool>* cancel = nullptr);
+//! `progress(done)` is called after each run ends, one call at a time (from the worker threads).
+std::vector<RunRecord> run_all(const Study& s, unsigned threads, const std::atomic<bool>* cancel = nullptr,
+                               const std::function<void(std::size_t done)>& progress = {});
 
 //! A record as one line of text and back (for MPI): exact doubles.
 std::string encode(const RunRecord& r);

@@ -136,6 +136,7 @@ VehicleTrim RigidBodyTrim::trim(const Vehicle& veh, const Environment& env, cons
   TrimSettings ts;
   ts.max_iterations = req.max_iterations;
   ts.tolerance = req.tolerance;
+  ts.cancel = req.cancel;
   // The problem solved: all unknowns, or the longitudinal ones (lateral: fixed).
   std::vector<int> keep_z, keep_r;
   for (int i = 0; i < static_cast<int>(pr.unknowns.size()); ++i)

@@ -87,6 +87,7 @@ int run_map(const MapArgs& a, const CommandContext& ctx) {
       s.airspeed = Vs[iv];
       s.delta = deg2rad(*it);
       s.height = a.height;
+      s.cancel = ctx.interrupt;  // Ctrl-C also stops a trim under way
       Point p;
       p.V = Vs[iv];
       p.delta = *it;

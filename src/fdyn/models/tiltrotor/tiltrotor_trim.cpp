@@ -193,6 +193,7 @@ TiltrotorTrimResult trim_average(const TiltrotorVehicle& v, const Environment& e
   TrimSettings ts;
   ts.max_iterations = s.max_iterations;
   ts.tolerance = s.tolerance;
+  ts.cancel = s.cancel;
   if (s.trace) ts.trace = [&](const TrimIterate& it) { s.trace(it, prob.residual_names); };
   // Symmetric flight (straight, no sideslip, calm air: the aircraft is its own mirror image) is
   // first solved with the lateral unknowns (bank, the two lateral controls) fixed at zero, so the

@@ -61,6 +61,8 @@ struct TiltrotorTrimSpec {
   //! Per-iteration trace of the solver (`fdyn trim --trace`): the iterate and the residual and
   //! unknown names; may be empty.
   std::function<void(const TrimIterate&, const std::vector<std::string>& residual_names)> trace;
+  //! Set -> the solver stops at its next iteration (a non-converged result). May be null.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct TiltrotorTrimResult {

@@ -88,6 +88,7 @@ VehicleTrim TiltrotorTrim::trim(const Vehicle& veh, const Environment& env, cons
   s.north = req.position_g.x();
   s.east = req.position_g.z();
   s.trace = req.trace;
+  s.cancel = req.cancel;
   const TiltrotorTrimResult r = trim_tiltrotor(v, env, s);
   VehicleTrim out;
   out.vehicle = over;
