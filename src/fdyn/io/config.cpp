@@ -1,5 +1,6 @@
 #include "fdyn/io/config.hpp"
 
+#include <algorithm>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
@@ -127,7 +128,8 @@ YAML::Node parse_one_document(const std::string& text, const std::string& origin
   if (counter.documents > 1) {
     // An explicit second document starts with '---' (or follows '...'); anything else is text the
     // parser could not fit into the first document.
-    std::size_t p = counter.second.pos >= 0 ? static_cast<std::size_t>(counter.second.pos) : text.size();
+    // (the parser's position may lie past the end of the text it was given: clamp it)
+    std::size_t p = counter.second.pos >= 0 ? std::min(static_cast<std::size_t>(counter.second.pos), text.size()) : text.size();
     while (p < text.size() && (text[p] == ' ' || text[p] == '\t' || text[p] == '\n' || text[p] == '\r')) ++p;
     const bool marker = text.compare(p, 3, "---") == 0 || text.compare(p, 3, "...") == 0;
     const std::string at = origin + ":" + std::to_string(counter.second.line + 1);
