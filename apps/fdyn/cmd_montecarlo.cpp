@@ -66,8 +66,8 @@ struct MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
 };
 
-constexpr int kTagResult = 1;  // worker -> 0: a record (empty: first request)
-constexpr int kTagWork = 2;    // 0 -> worker: a run index, or -1 when there is none left
+constexpr int kTagResult = 1;  // rank k -> rank 0: a record (empty: first request)
+constexpr int kTagWork = 2;    // rank 0 -> rank k: a run index, or -1 when there is none left
 
 // Rank 0: hands out `order` to the other ranks and to one local thread; returns records by index.
 std::vector<mc::RunRecord> mpi_master(const mc::Study& s, int size, const std::function<void(std::size_t)>& progress) {
