@@ -155,6 +155,25 @@ TEST(OutputIntegrity, DiscardedResultLeavesNoEmptyFolder) {
   EXPECT_FALSE(fs::exists(d.path() / "a")) << "empty folders left behind";
 }
 
+// A sweep point without a steady solution is a failed result: exit 3, the point named on stdout and
+// no JSON file. Two ways to fail: the revolution-average iteration does not converge (a windmilling
+// disk at 80 deg with -40 deg collective), and the individual-blade march diverges (80 deg collective,
+// mu = 1, disk edgewise), which must end at once with a message instead of looping on a huge angle.
+TEST(OutputIntegrity, RotorSweepWithoutSteadySolutionWritesNoJson) {
+  TempDir d;
+  const auto j = d.path() / "sweep.json";
+  auto r = run_fdyn("rotor " + rotor() + " --load-form revolution_average --collective -40 --mu 0.9 --shaft-angle 80 --json " + q(j));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(has(r.output, "did not converge")) << r.output;
+  EXPECT_TRUE(has(r.output, "not written")) << r.output;
+  EXPECT_FALSE(fs::exists(j));
+  r = run_fdyn("rotor " + rotor() + " --collective 80 --mu 1 --shaft-angle -89 --json " + q(j));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(has(r.output, "no steady solution")) << r.output;
+  EXPECT_FALSE(fs::exists(j));
+  EXPECT_EQ(entries(d.path()), 0u) << "a temporary was left behind";
+}
+
 TEST(OutputIntegrity, FailedPlotLeavesNoFiguresFolder) {
   TempDir d;
   d.write("run/history.csv", "t (s),x (m)\n0,1\n");

@@ -157,6 +157,40 @@ TEST(RotorUnit, SimdElementHelpersAreBitIdenticalToScalar) {
   }
 }
 
+// Huge blade angles occur (the small-angle theory's UP/UT near reverse flow; a diverged flap state
+// through the pitch-flap coupling). Wrapping them by repeated 2 pi steps would take forever: beyond
+// kWrapLimit they are reduced by the exact remainder (reference: fmod of the same double 2 pi, to the
+// rounding of 2 pi times the number of turns), inf and NaN give NaN, in the scalar and two-lane forms;
+// within the limit the wrap is the repeated 2 pi step written out.
+TEST(RotorUnit, SectionLookupWrapsHugeAnglesAtOnce) {
+  using rotor_detail::wrap_pi;
+  EXPECT_EQ(wrap_pi(15.0), (15.0 - 2.0 * kPi) - 2.0 * kPi);
+  EXPECT_EQ(wrap_pi(-3.5), -3.5 + 2.0 * kPi);
+  for (double a : {1e300, -1e300, 1e9, -1e9, 65.0 * kPi, 1e17}) {
+    const double w = wrap_pi(a);
+    EXPECT_TRUE(w >= -kPi && w < kPi) << a;
+    double ref = std::fmod(a, 2.0 * kPi);
+    if (ref >= kPi) ref -= 2.0 * kPi;
+    if (ref < -kPi) ref += 2.0 * kPi;
+    EXPECT_NEAR(std::remainder(w - ref, 2.0 * kPi), 0.0, 1e-9) << a;
+  }
+  for (double a : {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_TRUE(std::isnan(wrap_pi(a))) << a;
+  const AirfoilPtr af = load_airfoil(kData + "airfoils/naca23012.yaml");
+  rotor_detail::SectionLookup lk;
+  lk.build(*af);
+  double cl = 0.0, cd = 0.0, c1, d1;
+  lk.eval(*af, std::numeric_limits<double>::infinity(), 0.0, cl, cd);
+  EXPECT_TRUE(std::isnan(cl) && std::isnan(cd));
+  simd::vd vcl, vcd;
+  lk.eval_grid(simd::vd{std::numeric_limits<double>::quiet_NaN(), 1e12}, vcl, vcd);
+  EXPECT_TRUE(std::isnan(vcl[0]) && std::isnan(vcd[0]));
+  lk.eval(*af, 1e12, 0.0, c1, d1);
+  EXPECT_EQ(vcl[1], c1);
+  EXPECT_EQ(vcd[1], d1);
+}
+
 // Reference: the airfoil's own Airfoil::coefficients(). The inlined uniform-grid lookup must return the
 // same cl, cd (to 1e-12) for any alpha (wrapped), for a table on whole degrees (all cells on the grid),
 // for the linear model with a curved drag polar (most cells fall back), and for a Mach-dependent table

@@ -158,7 +158,12 @@ RotorSteadyResult solve_steady(const RotorModel& m, const RotorInput& in, int ma
     mean.h_force = hf; mean.side_force = sf; mean.roll_moment = rm; mean.pitch_moment = pm;
     mean.lambda_i = li; mean.lambda = mean.lambda_c + li; mean.a0 = a0; mean.a1 = a1; mean.b1 = b1;
     double diff = 0.0;
-    for (int i = 0; i < n; ++i) diff = std::max(diff, std::abs(xv[i] - xprev[i]) / (i >= N && i < 2 * N ? W : 1.0));
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(xv[i]))
+        throw NumericalError("rotor steady solution (individual blades) diverged in revolution " +
+                             std::to_string(rev + 1) + ": the flap/inflow state is no longer finite");
+      diff = std::max(diff, std::abs(xv[i] - xprev[i]) / (i >= N && i < 2 * N ? W : 1.0));
+    }
     res.loads = mean;
     res.iterations = rev + 1;
     res.residual = diff;

@@ -15,9 +15,18 @@ namespace fdyn::rotor_detail {
 
 using fdyn::atan2_fast;  // math/fast_trig.hpp
 
-//! Wraps an angle [rad] into [-pi, pi) by adding multiples of 2 pi (exact for the |alpha| < 3 pi that
-//! occur in the blade-element loop; loops otherwise).
+//! Largest |angle| [rad] that wrap_pi() wraps by repeated 2 pi steps (bit-compatible with the earlier
+//! form for the angles of normal states). Larger angles occur (the small-angle theory's UP/UT near
+//! reverse flow, a diverged flap state through the pitch-flap coupling): those are reduced by
+//! std::remainder in one step instead of looping; a non-finite angle gives NaN.
+inline constexpr double kWrapLimit = 64.0 * kPi;
+
+//! Wraps an angle [rad] into [-pi, pi) by adding multiples of 2 pi; NaN for inf or NaN.
 inline double wrap_pi(double a) {
+  if (!(std::abs(a) <= kWrapLimit)) {
+    a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]; NaN for non-finite a
+    return a >= kPi ? a - 2.0 * kPi : a;
+  }
   while (a >= kPi) a -= 2.0 * kPi;
   while (a < -kPi) a += 2.0 * kPi;
   return a;
@@ -71,12 +80,13 @@ class SectionLookup {
   //! (bit-identical to eval()).
   void eval_grid(simd::vd alpha, simd::vd& cl, simd::vd& cd) const {
     simd::vd a = alpha;
+    for (int l = 0; l < simd::kLanes; ++l)
+      if (!(std::abs(a[l]) <= kWrapLimit)) a[l] = wrap_pi(a[l]);
     while (simd::any(a >= kPi)) a = simd::select(a >= kPi, a - 2.0 * kPi, a);
     while (simd::any(a < -kPi)) a = simd::select(a < -kPi, a + 2.0 * kPi, a);
     const simd::vd u = (a + kPi) * (1.0 / kStep);
     for (int l = 0; l < simd::kLanes; ++l) {
-      int i = static_cast<int>(u[l]);
-      i = i < 0 ? 0 : (i >= kCells ? kCells - 1 : i);
+      const int i = cell_of(u[l]);
       const double t = u[l] - i;
       const double* n = &node_[2 * i];
       cl[l] = n[0] + t * (n[2] - n[0]);
@@ -95,8 +105,7 @@ class SectionLookup {
     if (active_) {
       const double a = wrap_pi(alpha);
       const double u = (a + kPi) * (1.0 / kStep);
-      int i = static_cast<int>(u);
-      i = i < 0 ? 0 : (i >= kCells ? kCells - 1 : i);
+      const int i = cell_of(u);
       if (all_exact_ || exact_[i]) {
         const double t = u - i;
         const double* n = &node_[2 * i];
@@ -111,6 +120,13 @@ class SectionLookup {
   }
 
  private:
+  //! Grid cell of the grid coordinate u, clamped to the grid; cell 0 for NaN (the interpolation
+  //! then gives NaN), never a conversion of a NaN or out-of-range double to int.
+  static int cell_of(double u) {
+    if (!(u >= 0.0)) return 0;
+    return u < kCells ? static_cast<int>(u) : kCells - 1;
+  }
+
   std::array<double, 2 * (kCells + 1)> node_{};  // cl, cd interleaved at the grid nodes
   std::array<std::uint8_t, kCells> exact_{};
   bool active_ = false;
