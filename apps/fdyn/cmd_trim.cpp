@@ -10,6 +10,7 @@
 
 #include "cmd_trim_util.hpp"
 #include "commands.hpp"
+#include "fdyn/env/earth.hpp"
 #include "fdyn/io/errors.hpp"
 #include "fdyn/models/registry.hpp"
 #include "fdyn/output/output.hpp"
@@ -48,8 +49,15 @@ ConfigNode condition_node(const ConditionArgs& c) {
 Environment read_environment_file(const std::string& file) {
   if (file.empty()) return Environment{};
   const ConfigNode root = ConfigNode::load_file(file);
-  if (auto e = root.get("environment")) return read_environment(*e);
-  return read_environment(root);
+  const auto env = root.get("environment");
+  const ConfigNode& n = env ? *env : root;
+  // trim and linearize on the command line work over a flat Earth; a round Earth given here would
+  // otherwise be dropped without a word.
+  if (auto earth = n.get("earth"); earth && read_earth(*earth).round())
+    std::cerr << "fdyn: note: " << file << ": environment.earth (a round Earth) is used when a scenario is flown; "
+              << "trim and linearize on the command line assume a flat Earth (a scenario's initial: {trim: ...} "
+              << "trims over the round Earth)\n";
+  return read_environment(n);
 }
 
 TrimTarget load_trim_target(const std::string& file) {

@@ -78,5 +78,21 @@ TEST(TrimBadInput, NoTrimWithinLimitsExitsWith3) {
   EXPECT_NE(r.output.find("power required"), std::string::npos) << r.output;
 }
 
+// `fdyn trim`/`linearize --environment FILE` work over a flat Earth: a round Earth in that file is
+// not silently dropped, the command says so (and still trims, exit 0); a flat one gives no note.
+TEST(TrimBadInput, RoundEarthEnvironmentOnTheCommandLineIsNamed) {
+  test::TempDir d;
+  const std::string v = test::source_path("data/vehicles/f16_tabulated.yaml").string();
+  const auto round = d.write("round.yaml", "environment: {atmosphere: isa, earth: wgs84}\n");
+  const auto flat = d.write("flat.yaml", "environment: {atmosphere: isa, earth: flat}\n");
+  auto r = test::run_fdyn("trim " + v + " -V 150 -H 3000 -q --environment '" + round.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("round.yaml: environment.earth"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("flat Earth"), std::string::npos) << r.output;
+  r = test::run_fdyn("linearize " + v + " -V 150 -H 3000 -q --environment '" + flat.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("environment.earth"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace fdyn
