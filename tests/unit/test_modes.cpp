@@ -39,5 +39,39 @@ TEST(Modes, RealRootsSortedAndDominantStates) {
   EXPECT_EQ(m[2].dominant[0].first, "b");
 }
 
+// A neutral mode computed with round-off (real part 1e-14 against eigenvalues of order 1) has no
+// time to double or half and zero damping ratio, not ln2/1e-14 s and -1; a slow real mode just above
+// the threshold (1e-6 1/s) keeps its time to double; a neutral oscillation has zero damping.
+TEST(Modes, RoundOffNeutralModeIsNeutral) {
+  Mat A = Mat::Zero(4, 4);
+  A(0, 0) = 1e-14;
+  A(1, 1) = 1e-6;
+  A(2, 3) = 1.0;
+  A(3, 2) = -4.0;
+  const auto m = modes(A, {{"psi", "rad"}, {"y", "m"}, {"x", "m"}, {"v", "m/s"}});
+  ASSERT_EQ(m.size(), 3u);
+  int neutral_real = 0, slow = 0, oscillation = 0;
+  for (const Mode& k : m) {
+    if (k.oscillatory) {
+      ++oscillation;
+      EXPECT_EQ(k.damping_ratio, 0.0);
+      EXPECT_NEAR(k.natural_frequency, 2.0, 1e-12);
+      EXPECT_EQ(k.time_to_double, 0.0);
+    } else if (k.eigenvalue.real() > 1e-9) {
+      ++slow;
+      EXPECT_NEAR(k.time_to_double, std::numbers::ln2 / 1e-6, 1e-3);
+    } else {
+      ++neutral_real;
+      EXPECT_EQ(k.time_to_double, 0.0);
+      EXPECT_EQ(k.time_to_half, 0.0);
+      EXPECT_EQ(k.damping_ratio, 0.0);
+      EXPECT_EQ(k.natural_frequency, 0.0);
+    }
+  }
+  EXPECT_EQ(neutral_real, 1);
+  EXPECT_EQ(slow, 1);
+  EXPECT_EQ(oscillation, 1);
+}
+
 }  // namespace
 }  // namespace fdyn

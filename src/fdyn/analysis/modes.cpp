@@ -9,6 +9,11 @@ namespace fdyn {
 namespace {
 // Relative size below which the imaginary part of an eigenvalue counts as zero.
 constexpr double kImagTol = 1e-10;
+// Real part below which an eigenvalue is neutral (no time to half or double), relative to the
+// largest eigenvalue magnitude (at least 1 1/s): round-off of a finite-difference A leaves about
+// 1e-14 on an exactly neutral mode (heading, position), which would otherwise read as a "time to
+// double" of 1e13 s and a damping ratio of -1.
+constexpr double kNeutralTol = 1e-9;
 // Minimum share of the largest scaled eigenvector component for a state to be "dominant".
 constexpr double kDominantShare = 0.3;
 }  // namespace
@@ -30,18 +35,22 @@ std::vector<Mode> modes(const Mat& A, const std::vector<Signal>& states, const s
   const Eigen::VectorXcd ev = es.eigenvalues();
   const Eigen::MatrixXcd V = es.eigenvectors();
   std::vector<Mode> out;
+  double largest = 1.0;
+  for (Eigen::Index k = 0; k < ev.size(); ++k) largest = std::max(largest, std::abs(ev[k]));
+  const double neutral = kNeutralTol * largest;
   for (Eigen::Index k = 0; k < ev.size(); ++k) {
     const std::complex<double> l = ev[k];
     const double mag = std::abs(l);
     if (l.imag() < -kImagTol * std::max(1.0, mag)) continue;  // report the Im >= 0 member of a pair
     Mode m;
     m.eigenvalue = l;
-    m.natural_frequency = mag;
     m.oscillatory = std::abs(l.imag()) > kImagTol * std::max(1.0, mag);
-    m.damping_ratio = mag > 0.0 ? -l.real() / mag : 0.0;
+    const bool is_neutral = std::abs(l.real()) <= neutral;
+    m.natural_frequency = is_neutral && !m.oscillatory ? 0.0 : mag;
+    m.damping_ratio = is_neutral || !(mag > 0.0) ? 0.0 : -l.real() / mag;
     m.period = m.oscillatory ? 2.0 * std::numbers::pi / std::abs(l.imag()) : 0.0;
-    if (l.real() < 0.0) m.time_to_half = std::numbers::ln2 / -l.real();
-    if (l.real() > 0.0) m.time_to_double = std::numbers::ln2 / l.real();
+    if (!is_neutral && l.real() < 0.0) m.time_to_half = std::numbers::ln2 / -l.real();
+    if (!is_neutral && l.real() > 0.0) m.time_to_double = std::numbers::ln2 / l.real();
     std::vector<double> share(static_cast<std::size_t>(V.rows()));
     double mx = 0.0;
     for (Eigen::Index i = 0; i < V.rows(); ++i) {
