@@ -12,169 +12,6 @@ namespace fdyn {
 
 using Kind = BlockDiagram::Kind;
 
-// ---- run time ------------------------------------------------------------------------------
-
-double BlockDiagram::Command::at(double t) const {
-  switch (type) {
-    case Type::constant: return value;
-    case Type::step: return t < step_time ? value : after;
-    case Type::table: return table(t);
-  }
-  return value;
-}
-
-int BlockDiagram::signal_index(const std::string& n) const {
-  for (std::size_t i = 0; i < signal_names_.size(); ++i)
-    if (signal_names_[i] == n) return static_cast<int>(i);
-  return -1;
-}
-
-double BlockDiagram::signal(const Vec& z, const std::string& n) const {
-  const int i = signal_index(n);
-  if (i < 0) throw std::invalid_argument("no signal '" + n + "' in controller '" + name_ + "'");
-  return z(sig_off_ + i);
-}
-
-std::vector<std::string> BlockDiagram::evaluation_order() const {
-  std::vector<std::string> v;
-  for (const auto& b : blocks_) v.push_back(b.name);
-  return v;
-}
-
-void BlockDiagram::load_sources(double t, const Vec& y, double* sig) const {
-  for (const auto& [s, yi] : vehicle_sources_) sig[s] = y(yi);
-  for (const auto& [s, c] : commands_) sig[s] = c.at(t);
-}
-
-void BlockDiagram::evaluate(double* sig, const double* st, std::uint64_t k) const {
-  for (const auto& b : blocks_) {
-    const double* x = st + b.state;
-    const double u = b.in.empty() ? 0.0 : sig[b.in[0]];
-    double y = 0.0;
-    switch (b.kind) {
-      case Kind::gain: y = b.k * u; break;
-      case Kind::sum:
-        for (std::size_t i = 0; i < b.in.size(); ++i) y += b.signs[i] * sig[b.in[i]];
-        break;
-      case Kind::product:
-        y = 1.0;
-        for (int i : b.in) y *= sig[i];
-        break;
-      case Kind::saturation: y = saturate(u, b.lo, b.hi); break;
-      case Kind::dead_zone: y = dead_zone(u, b.width, b.center); break;
-      case Kind::rate_limiter: y = rate_limit(u, x[0], b.rate_up, b.rate_down, period_); break;
-      case Kind::integrator:
-      case Kind::delay:
-      case Kind::initial: y = x[0]; break;
-      case Kind::actuator: y = x[0]; break;
-      case Kind::transfer_function: y = b.filter.output(x, u); break;
-      case Kind::sensor: {
-        y = b.filter.output(x, u) + b.sensor.bias;
-        if (b.sensor.noise_sigma > 0.0)
-          y += b.sensor.noise_sigma * counter_gaussian(b.sensor.seed, b.sensor.stream, k);
-        break;
-      }
-      case Kind::switch_: y = sig[b.in[2]] >= b.threshold ? sig[b.in[0]] : sig[b.in[1]]; break;
-      case Kind::blend: {
-        const double c = sig[b.in[2]];
-        const double w = b.has_weight_table ? saturate(b.t1(c), 0.0, 1.0)
-                                            : saturate((c - b.x0) / (b.x1 - b.x0), 0.0, 1.0);
-        y = (1.0 - w) * sig[b.in[0]] + w * sig[b.in[1]];
-        break;
-      }
-      case Kind::lookup1d: y = b.t1(u); break;
-      case Kind::lookup2d: y = b.t2(sig[b.in[0]], sig[b.in[1]]); break;
-      case Kind::constant: y = b.k; break;
-    }
-    sig[b.out] = y;
-  }
-}
-
-void BlockDiagram::update_states(const double* sig, double* st) const {
-  for (const auto& b : blocks_) {
-    double* x = st + b.state;
-    const double u = b.in.empty() ? 0.0 : sig[b.in[0]];
-    switch (b.kind) {
-      case Kind::rate_limiter: x[0] = sig[b.out]; break;
-      case Kind::delay: x[0] = u; break;
-      case Kind::transfer_function:
-      case Kind::sensor: b.filter.step(u, x); break;
-      case Kind::actuator: b.act.step(b.filter, u, x); break;
-      case Kind::integrator: {
-        double rate = b.k * u;
-        if (b.aw != BlockDiagram::AntiWindup::none) {
-          const double excess = sig[b.aw_unsat] - sig[b.aw_sat];  // > 0: saturated high
-          if (b.aw == BlockDiagram::AntiWindup::back_calculation) {
-            rate -= b.aw_gain * excess;
-          } else if (excess != 0.0 && rate * excess > 0.0) {
-            rate = 0.0;  // clamping: stop integrating further into the saturation
-          }
-        }
-        x[0] = saturate(x[0] + period_ * rate, b.lo, b.hi);
-        break;
-      }
-      default: break;
-    }
-  }
-}
-
-void BlockDiagram::set_steady_states(const double* sig, double* st) const {
-  for (const auto& b : blocks_) {
-    double* x = st + b.state;
-    const double u = b.in.empty() ? 0.0 : sig[b.in[0]];
-    switch (b.kind) {
-      case Kind::initial: x[0] = u; break;
-      case Kind::integrator: x[0] = saturate(b.initial, b.lo, b.hi); break;
-      case Kind::delay: x[0] = b.steady_init ? u : b.initial; break;
-      case Kind::rate_limiter: x[0] = b.steady_init ? u : b.initial; break;
-      case Kind::actuator:
-        if (b.steady_init) b.act.set_steady(u, x);
-        break;
-      case Kind::transfer_function:
-      case Kind::sensor:
-        if (b.steady_init) b.filter.set_steady(u, x);
-        break;
-      default: break;
-    }
-  }
-}
-
-Vec BlockDiagram::initial_state(double t0, const Vec& /*x0*/, const Vec& y0, const Vec& u0) const {
-  Vec z = Vec::Zero(nz_);
-  for (std::size_t i = 0; i < outputs_.size(); ++i) z(u0_off_ + static_cast<int>(i)) = u0(outputs_[i].vehicle_input);
-  double* sig = z.data() + sig_off_;
-  double* st = z.data() + st_off_;
-  load_sources(t0, y0, sig);
-  set_steady_states(sig, st);  // integrators at their initial value, the rest at zero input
-  // Repeated passes settle chains of state blocks at the steady state of the initial inputs.
-  const std::size_t passes = std::min<std::size_t>(blocks_.size() + 1, 64);
-  for (std::size_t p = 0; p < passes; ++p) {
-    evaluate(sig, st, 0);
-    set_steady_states(sig, st);
-  }
-  evaluate(sig, st, 0);
-  return z;
-}
-
-void BlockDiagram::update(double t, const Vec& /*x*/, const Vec& y, Vec& z, Vec& u) const {
-  const auto k = static_cast<std::uint64_t>(z(0));
-  double* sig = z.data() + sig_off_;
-  double* st = z.data() + st_off_;
-  load_sources(t, y, sig);
-  evaluate(sig, st, k);
-  update_states(sig, st);
-  for (std::size_t i = 0; i < outputs_.size(); ++i) {
-    const auto& o = outputs_[i];
-    u(o.vehicle_input) = o.scale * sig[o.signal] + (o.add_initial ? z(u0_off_ + static_cast<int>(i)) : 0.0);
-  }
-  z(0) = static_cast<double>(k + 1);
-}
-
-void BlockDiagram::output(double /*t*/, const Vec& z, Vec& y) const {
-  y.resize(static_cast<Eigen::Index>(logged_.size()));
-  for (std::size_t i = 0; i < logged_.size(); ++i) y(static_cast<Eigen::Index>(i)) = z(sig_off_ + logged_[i]);
-}
-
 // ---- loader ----------------------------------------------------------------------------------
 
 namespace {
@@ -243,8 +80,22 @@ class BlockDiagramBuilder {
       if (!b.is_map()) b.fail("a block {name:, type:, ...}");
       const std::string nm = b["name"].string();
       add_signal(nm, b["name"], "block");
+      const std::string type = b.has("type") ? b["type"].string() : "";
+      for (const auto& p : ports_of(type)) {
+        add_signal(nm + "." + p.first, b["name"], "block port");
+        if (!p.second.empty()) units_.back() = p.second;
+      }
       block_nodes_.push_back(b);
     }
+  }
+
+  //! Further outputs (name, unit) of the blocks that have them, as `<block>.<port>`.
+  static std::vector<std::pair<std::string, std::string>> ports_of(const std::string& type) {
+    if (type == "rotate2d") return {{"right", ""}};
+    if (type == "route")
+      return {{"cross_track", "m"}, {"cross_track_settled", "m"}, {"leg", "-"}, {"speed", "m/s"}, {"height", "m"},
+              {"nacelle", "deg"}};
+    return {};
   }
 
   void add_signal(const std::string& nm, const ConfigNode& where, const char* what) {
@@ -282,9 +133,27 @@ class BlockDiagramBuilder {
       cmd.value = number_in_unit(c, unit);
       return cmd;
     }
-    c.expect_keys({"value", "step", "table", "unit", "description"});
+    c.expect_keys({"value", "step", "table", "segments", "unit", "description"});
+    if (c.has("segments")) {
+      // timed, sticky values: `value` (default 0) until the first segment
+      if (c.has("step") || c.has("table")) c.fail("either 'segments' (with an optional 'value' before the first) or 'step' or 'table'");
+      cmd.type = BlockDiagram::Command::Type::segments;
+      if (auto v = c.get("value")) cmd.value = number_in_unit(*v, unit);
+      double last = -std::numeric_limits<double>::infinity();
+      for (const auto& e : c["segments"].items(1)) {
+        if (!e.is_map()) e.fail("a segment {at: <time>, value: <number>}");
+        e.expect_keys({"at", "value"});
+        const double at = e["at"].non_negative(Dim::time);
+        if (!(at > last)) e["at"].fail("segment times in increasing order (" + std::to_string(at) + " s after " + std::to_string(last) + " s)");
+        last = at;
+        cmd.seg_at.push_back(at);
+        cmd.seg_value.push_back(number_in_unit(e["value"], unit));
+      }
+      return cmd;
+    }
     const int forms = c.has("value") + c.has("step") + c.has("table");
-    if (forms != 1) c.fail("exactly one of 'value', 'step: {time, from, to}' or 'table: {x: [t...], y: [...]}'");
+    if (forms != 1)
+      c.fail("exactly one of 'value', 'step: {time, from, to}', 'table: {x: [t...], y: [...]}' or 'segments: [{at, value}...]'");
     if (auto v = c.get("value")) cmd.value = number_in_unit(*v, unit);
     if (auto s = c.get("step")) {
       s->expect_keys({"time", "from", "to"});
@@ -339,6 +208,11 @@ class BlockDiagramBuilder {
       case Kind::lookup2d: return {"inputs", "table"};
       case Kind::initial: return {"input"};
       case Kind::constant: return {"value"};
+      case Kind::function: return {"input", "inputs", "op", "angles", "period"};
+      case Kind::unwrap: return {"input", "period"};
+      case Kind::rotate2d: return {"inputs", "angle", "angles"};
+      case Kind::sample_hold: return {"input", "control", "threshold"};
+      case Kind::route: return {"inputs", "active", "waypoints", "closed", "switch_bank", "settle_time", "cross_track_gain", "initial"};
     }
     return {};
   }
@@ -361,7 +235,12 @@ class BlockDiagramBuilder {
         {"lookup1d", Kind::lookup1d},
         {"lookup2d", Kind::lookup2d},
         {"initial", Kind::initial},
-        {"constant", Kind::constant}};
+        {"constant", Kind::constant},
+        {"function", Kind::function},
+        {"unwrap", Kind::unwrap},
+        {"rotate2d", Kind::rotate2d},
+        {"sample_hold", Kind::sample_hold},
+        {"route", Kind::route}};
     std::size_t stream = 0;
     for (const auto& bn : block_nodes_) {
       BlockDiagram::Block b;
@@ -552,7 +431,100 @@ class BlockDiagramBuilder {
       case Kind::constant:
         b.k = bn["value"].number();
         break;
+      case Kind::function: read_function(bn, b); break;
+      case Kind::unwrap:
+        b.in = {ref(bn["input"])};
+        b.nstate = 2;
+        b.k = bn.has("period") ? bn["period"].positive() : 360.0;
+        break;
+      case Kind::rotate2d:
+        inputs(bn, b, 2);
+        b.in.push_back(ref(bn["angle"]));
+        b.angle = angle_unit(bn);
+        b.ports = {index_[b.name + ".right"]};
+        break;
+      case Kind::sample_hold:
+        b.in = {ref(bn["input"]), ref(bn["control"])};
+        b.nstate = 2;
+        b.threshold = bn.number_or("threshold", 0.5);
+        break;
+      case Kind::route: read_route(bn, b); break;
     }
+  }
+
+  static double angle_unit(const ConfigNode& bn) {
+    if (auto a = bn.get("angles")) return a->choice({"deg", "rad"}) == "deg" ? kPi / 180.0 : 1.0;
+    return kPi / 180.0;
+  }
+
+  void read_function(const ConfigNode& bn, BlockDiagram::Block& b) {
+    using Op = BlockDiagram::Op;
+    static const std::vector<std::pair<std::string, Op>> ops = {
+        {"sin", Op::sin},   {"cos", Op::cos},     {"tan", Op::tan},       {"asin", Op::asin}, {"acos", Op::acos},
+        {"atan", Op::atan}, {"atan2", Op::atan2}, {"abs", Op::abs},       {"sqrt", Op::sqrt}, {"exp", Op::exp},
+        {"log", Op::log},   {"sign", Op::sign},   {"wrap", Op::wrap},     {"hypot", Op::hypot}, {"min", Op::min},
+        {"max", Op::max},   {"divide", Op::divide}, {"pow", Op::pow}};
+    const std::string name = bn["op"].string();
+    auto it = std::find_if(ops.begin(), ops.end(), [&](const auto& p) { return p.first == name; });
+    if (it == ops.end()) {
+      std::vector<std::string> names;
+      std::string list;
+      for (const auto& p : ops) names.push_back(p.first), list += (list.empty() ? "" : ", ") + p.first;
+      bn["op"].fail("a function (" + list + "); unknown function '" + name + "'" + closest(name, names));
+    }
+    b.op = it->second;
+    const bool binary = b.op == Op::atan2 || b.op == Op::hypot || b.op == Op::min || b.op == Op::max ||
+                        b.op == Op::divide || b.op == Op::pow;
+    if (binary) {
+      if (bn.has("input")) bn["input"].fail("'inputs: [a, b]' (two inputs) for '" + name + "'");
+      inputs(bn, b, 2);
+    } else {
+      if (bn.has("inputs")) bn["inputs"].fail("'input: <signal>' (one input) for '" + name + "'");
+      b.in = {ref(bn["input"])};
+    }
+    b.angle = angle_unit(bn);
+    if (b.op == Op::wrap) b.k = bn.has("period") ? bn["period"].positive() : 360.0;
+    else if (bn.has("period")) bn["period"].fail("no 'period' except for op: wrap");
+    const bool trig = b.op == Op::sin || b.op == Op::cos || b.op == Op::tan || b.op == Op::asin ||
+                      b.op == Op::acos || b.op == Op::atan || b.op == Op::atan2;
+    if (bn.has("angles") && !trig) bn["angles"].fail("no 'angles' except for the trigonometric functions");
+  }
+
+  void read_route(const ConfigNode& bn, BlockDiagram::Block& b) {
+    inputs(bn, b, 3);  // north [m], east [m], airspeed [m/s]
+    auto r = std::make_shared<BlockDiagram::RouteBlock>();
+    if (auto a = bn.get("active")) {
+      b.in.push_back(ref(*a));
+      r->has_active = true;
+    }
+    for (const auto& e : bn["waypoints"].items(2)) {
+      if (!e.is_map()) e.fail("a waypoint {north:, east:, speed:, height:, nacelle:}");
+      e.expect_keys({"north", "east", "speed", "height", "nacelle"});
+      RouteWaypoint w;
+      w.n = e["north"].number(Dim::length);
+      w.e = e["east"].number(Dim::length);
+      if (auto v = e.get("speed")) w.speed = v->non_negative(Dim::velocity);
+      if (auto v = e.get("height")) w.height = v->number(Dim::length);
+      if (auto v = e.get("nacelle")) w.nacelle = v->in_range(0.0, 0.5 * kPi, Dim::angle);
+      if (!r->route.waypoints.empty() && r->route.waypoints.back().n == w.n && r->route.waypoints.back().e == w.e)
+        e.fail("a waypoint different from the previous one (a leg of zero length)");
+      r->route.waypoints.push_back(w);
+    }
+    r->route.closed = bn.boolean_or("closed", false);
+    r->route.switch_bank = bn["switch_bank"].in_range(deg2rad(1.0), deg2rad(60.0), Dim::angle);
+    r->settle_time = bn.has("settle_time") ? bn["settle_time"].non_negative(Dim::time) : 0.0;
+    r->k_cross_track = deg2rad(bn["cross_track_gain"].non_negative());  // deg of course per m
+    r->nacelle_scale = rad2deg(1.0);
+    if (auto i = bn.get("initial")) {
+      i->expect_keys({"speed", "height", "nacelle"});
+      if (auto v = i->get("speed")) r->initial_speed = v->non_negative(Dim::velocity);
+      if (auto v = i->get("height")) r->initial_height = v->number(Dim::length);
+      if (auto v = i->get("nacelle")) r->initial_nacelle = rad2deg(v->in_range(0.0, 0.5 * kPi, Dim::angle));
+    }
+    b.route = r;
+    b.nstate = 5;
+    for (const auto& p : ports_of("route")) b.ports.push_back(index_[b.name + "." + p.first]);
+    if (!bn.has("unit")) units_[static_cast<std::size_t>(b.out)] = "deg";
   }
 
   // Topological order over direct-feedthrough dependencies (Kahn); a remaining cycle is an
@@ -560,7 +532,10 @@ class BlockDiagramBuilder {
   void sort_blocks() {
     const std::size_t nb = d_.blocks_.size();
     std::vector<int> producer(d_.signal_names_.size(), -1);
-    for (std::size_t i = 0; i < nb; ++i) producer[static_cast<std::size_t>(d_.blocks_[i].out)] = static_cast<int>(i);
+    for (std::size_t i = 0; i < nb; ++i) {
+      producer[static_cast<std::size_t>(d_.blocks_[i].out)] = static_cast<int>(i);
+      for (int p : d_.blocks_[i].ports) producer[static_cast<std::size_t>(p)] = static_cast<int>(i);
+    }
     std::vector<std::vector<int>> deps(nb);
     for (std::size_t i = 0; i < nb; ++i) {
       const auto& b = d_.blocks_[i];

@@ -6,7 +6,9 @@
 //! command signals (constant, step or a time table; a scenario may override them). Blocks
 //! (gain, sum, product, saturation, dead_zone, rate_limiter, integrator with anti-windup,
 //! transfer_function, sensor, actuator, delay, switch, blend, lookup1d, lookup2d, initial,
-//! constant) each produce one named signal. Outputs write named vehicle inputs (SI; a `unit`
+//! constant; function (math and trig), unwrap, rotate2d (heading frame), sample_hold, route
+//! (waypoint guidance)) each produce one named signal; rotate2d and route also produce named
+//! ports `<name>.<port>` (e.g. `nav.cross_track`). Outputs write named vehicle inputs (SI; a `unit`
 //! converts, e.g. deg -> rad; `add_initial` adds the input's initial value, i.e. the trim).
 //!
 //! Execution per sample (period T): 1) sources; 2) block outputs in dependency order (only
@@ -24,6 +26,7 @@
 #include <vector>
 
 #include "fdyn/control/elements.hpp"
+#include "fdyn/control/route_guidance.hpp"
 #include "fdyn/math/transfer_function.hpp"
 #include "fdyn/math/table.hpp"
 #include "fdyn/vehicle/controller.hpp"
@@ -49,13 +52,28 @@ class BlockDiagram final : public Controller {
   // ---- internal representation (public for the loader in block_diagram.cpp) ----
   enum class Kind {
     gain, sum, product, saturation, dead_zone, rate_limiter, integrator, transfer_function, sensor,
-    actuator, delay, switch_, blend, lookup1d, lookup2d, initial, constant
+    actuator, delay, switch_, blend, lookup1d, lookup2d, initial, constant,
+    function, unwrap, rotate2d, sample_hold, route
+  };
+  //! Operations of the `function` block.
+  enum class Op {
+    sin, cos, tan, asin, acos, atan, atan2, abs, sqrt, exp, log, sign, wrap, hypot, min, max, divide, pow
+  };
+  //! A `route` block's immutable data.
+  struct RouteBlock {
+    Route route;
+    double k_cross_track = 0.0;  //!< [rad/m]
+    double settle_time = 0.0;    //!< [s] after a leg starts, before `cross_track_settled` follows the cross-track
+    double initial_speed = 0.0, initial_height = 0.0, initial_nacelle = 0.0;  //!< before a waypoint sets them (signal units)
+    double speed_scale = 1.0, height_scale = 1.0, nacelle_scale = 1.0;        //!< SI -> signal units
+    bool has_active = false;
   };
   enum class AntiWindup { none, clamping, back_calculation };
   struct Command {
-    enum class Type { constant, step, table } type = Type::constant;
+    enum class Type { constant, step, table, segments } type = Type::constant;
     double value = 0.0, step_time = 0.0, after = 0.0;
     Table1D table;
+    std::vector<double> seg_at, seg_value;  //!< timed, sticky values (value before the first)
     double at(double t) const;
   };
   struct Block {
@@ -78,6 +96,10 @@ class BlockDiagram final : public Controller {
     Table1D t1;
     Table2D t2;
     bool has_weight_table = false;
+    Op op = Op::sin;
+    double angle = 1.0;          //!< signal angle unit in rad (deg: pi/180)
+    std::vector<int> ports;      //!< further output signals (rotate2d, route)
+    std::shared_ptr<const RouteBlock> route;
   };
   struct OutputMap {
     int vehicle_input = -1;
@@ -88,8 +110,8 @@ class BlockDiagram final : public Controller {
 
  private:
   friend class BlockDiagramBuilder;
-  void evaluate(double* sig, const double* st, std::uint64_t k) const;
-  void update_states(const double* sig, double* st) const;
+  void evaluate(double t, double* sig, const double* st, std::uint64_t k) const;
+  void update_states(double t, const double* sig, double* st) const;
   void set_steady_states(const double* sig, double* st) const;
   void load_sources(double t, const Vec& y, double* sig) const;
 

@@ -328,18 +328,20 @@ AutopilotCommands read_autopilot_commands(const ConfigNode& n) {
       if (auto v = e.get("speed")) w.speed = v->non_negative(Dim::velocity);
       if (auto v = e.get("height")) w.height = v->number(Dim::length);
       if (auto v = e.get("nacelle")) w.nacelle = v->in_range(0.0, 0.5 * kPi, Dim::angle);
-      c.route.push_back(w);
+      c.route.waypoints.push_back(w);
     }
   }
-  c.route_closed = n.boolean_or("route_closed", false);
+  c.route.closed = n.boolean_or("route_closed", false);
   for (const auto& s : c.segments)
-    if (s.route && c.route.empty()) n.fail("a route: for a segment with route: true");
+    if (s.route && c.route.waypoints.empty()) n.fail("a route: for a segment with route: true");
   return c;
 }
 
 // ---- controller --------------------------------------------------------------------------------
 
 TiltrotorAutopilot::TiltrotorAutopilot(AutopilotParams p, AutopilotCommands c) : p_(std::move(p)), c_(std::move(c)) {
+  c_.route.switch_bank = p_.route_switch_bank;
+  c_.route.gravity = p_.gravity;
   p_.sensor.validate();
   sensor_f_ = DiscreteFilter(p_.sensor.delay_tf(), p_.period, Discretization::tustin);
   if (sensor_f_.order() > 1) throw InputError("tiltrotor_autopilot: sensor pade_order 0 or 1");
@@ -450,7 +452,7 @@ void TiltrotorAutopilot::update(double t, const Vec& x, const Vec& y, Vec& z, Ve
     }
     if (s.route) {
       z(zLateral) = ap::kLatRoute; z(zLeg) = 0; z(zHeadingYaw) = 0; z(zVelMode) = 0; z(zLegStart) = t;
-      const auto& w = c_.route[0];
+      const auto& w = c_.route.waypoints[0];
       apply_common(w.speed, w.height, w.nacelle);
     }
   }
@@ -507,38 +509,18 @@ void TiltrotorAutopilot::update(double t, const Vec& x, const Vec& y, Vec& z, Ve
     r.hold_e = z(zHoldE);
     z(zHoverErr) = std::hypot(z(zHoldN) - m[ap::kXn], z(zHoldE) - m[ap::kZe]);
   } else if (r.lateral == ap::kLatRoute && z(zLeg) >= 0) {
-    const int nw = static_cast<int>(c_.route.size());
-    const int nleg = c_.route_closed ? nw : nw - 1;
-    int leg = static_cast<int>(z(zLeg));
-    auto leg_geom = [&](int l, double& an, double& ae, double& dn, double& de, double& len) {
-      const auto& a = c_.route[static_cast<std::size_t>(l)];
-      const auto& b = c_.route[static_cast<std::size_t>((l + 1) % nw)];
-      an = a.n, ae = a.e;
-      len = std::hypot(b.n - a.n, b.e - a.e);
-      dn = (b.n - a.n) / len, de = (b.e - a.e) / len;
-    };
-    double an, ae, dn, de, len;
-    leg_geom(leg, an, ae, dn, de, len);
-    double along = (m[ap::kXn] - an) * dn + (m[ap::kZe] - ae) * de;
-    if (leg + 1 < nleg || c_.route_closed) {
-      // Turn anticipation: start the turn R tan(dchi / 2) before the waypoint.
-      double bn, be, en2, ee2, len2;
-      leg_geom((leg + 1) % nleg, bn, be, en2, ee2, len2);
-      const double dchi = std::abs(wrap_pi(std::atan2(-ee2, en2) - std::atan2(-de, dn)));
-      const double R = m[ap::kV] * m[ap::kV] / (p_.gravity * std::tan(p_.route_switch_bank));
-      if (along >= len - R * std::tan(0.5 * dchi)) {
-        leg = (leg + 1) % nleg;
-        z(zLeg) = leg;
-        z(zLegStart) = t;
-        const auto& w = c_.route[static_cast<std::size_t>(leg)];
-        apply_common(w.speed, w.height, w.nacelle);
-        leg_geom(leg, an, ae, dn, de, len);
-      }
+    RouteState rs{static_cast<int>(z(zLeg)), z(zLegStart)};
+    const RouteStep st = route_step(c_.route, m[ap::kXn], m[ap::kZe], m[ap::kV], t, rs);
+    z(zLeg) = rs.leg;
+    z(zLegStart) = rs.leg_start;
+    if (st.leg_changed) {
+      const auto& w = c_.route.waypoints[static_cast<std::size_t>(rs.leg)];
+      apply_common(w.speed, w.height, w.nacelle);
     }
-    const double xt = (m[ap::kXn] - an) * (-de) + (m[ap::kZe] - ae) * dn;
+    const double xt = st.cross_track;
     z(zXtrack) = xt;
     z(zXtrackSteady) = t - z(zLegStart) >= p_.route_settle_time ? xt : 0.0;
-    const double chi_cmd = std::atan2(-de, dn) + std::atan(p_.gain[ap::kXtrack](m[ap::kDelta]) * xt);
+    const double chi_cmd = route_course_command(st, p_.gain[ap::kXtrack](m[ap::kDelta]));
     // Heading command = course command + the current crab angle (psi - chi).
     const double crab = vg > kMinGroundSpeedForCourse ? wrap_pi(m[ap::kPsi] - chi) : 0.0;
     r.lateral = ap::kLatHeading;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "fdyn/control/elements.hpp"
+#include "fdyn/control/route_guidance.hpp"
 #include "fdyn/math/table.hpp"
 #include "fdyn/vehicle/controller.hpp"
 #include "fdyn/models/tiltrotor/tiltrotor.hpp"
@@ -116,15 +117,11 @@ struct AutopilotSegment {
   std::optional<double> v_fwd;          //!< [m/s] low-speed ground velocity (velocity mode)
   bool route = false;                   //!< start following the route
 };
-struct AutopilotWaypoint {
-  double n = 0.0, e = 0.0;              //!< [m] north, east
-  std::optional<double> speed, height, nacelle;  //!< applied when the leg to the NEXT waypoint starts
-};
+using AutopilotWaypoint = RouteWaypoint;  //!< values applied when the leg FROM the waypoint starts
 struct AutopilotCommands {
   std::optional<double> speed, height, heading, nacelle;  //!< initial (default: the initial state)
   std::vector<AutopilotSegment> segments;
-  std::vector<AutopilotWaypoint> route;
-  bool route_closed = false;            //!< after the last waypoint fly back to the first
+  Route route;                          //!< waypoints, closed; switch_bank set from the controller file
 };
 
 AutopilotParams read_autopilot_params(const ConfigNode& n, const TiltrotorVehicle& v);
