@@ -23,7 +23,8 @@ def run_all(fdyn, data, out):
     res = {}
     for c in CASES:
         d = out / c
-        subprocess.run([fdyn, "run", str(data / "scenarios" / f"{c}.yaml"), "--out", str(d), "--quiet"],
+        # the extended law's cases (the table predates the paper's law as the default)
+        subprocess.run([fdyn, "run", str(data / "scenarios" / f"{c}_extended.yaml"), "--out", str(d), "--quiet"],
                        check=False)
         with open(d / "summary.json") as f:
             res[c] = json.load(f).get("metrics", {})

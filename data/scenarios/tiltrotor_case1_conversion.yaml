@@ -13,14 +13,12 @@ initial:
   # 220 km/h is beyond the elevator-at-0 trim (it needs 10.3 deg of the 10 deg cyclic): the trim holds
   # 1 deg of elevator (eq. 34 acts in every mode; the cyclic then trims at 8.9 deg, 157 kW).
   trim: {speed: 220 km/h, nacelle: 90 deg, height: 100 m, elevator: 1 deg}
-controller: ../controllers/tiltrotor_autopilot.yaml
+# The paper's law (eqs. 33-42) as a block diagram; the commands are its command signals.
+controller: ../controllers/tiltrotor_paper_law.yaml
 commands:
-  speed: 220 km/h
-  height: 100 m
-  heading: 0 deg
-  segments:
-    - {at: 10 s, nacelle: 0 deg}     # helicopter -> airplane: delta reaches 0 at ~100 s
-    - {at: 170 s, nacelle: 90 deg}   # airplane -> helicopter: delta reaches 90 at ~260 s
+  V_cmd: 220 km/h
+  H_cmd: 100 m
+  nacelle: {value: 90 deg, segments: [{at: 10 s, value: 0 deg}, {at: 170 s, value: 90 deg}]}  # delta reaches 0 at ~100 s, 90 at ~260 s
 metrics:
   - {name: height_error_conversion_1, of: H_err, stat: max_abs, from: 10, to: 110, limit: {max: 10}}
   - {name: height_error_cruise, of: H_err, stat: max_abs, from: 110, to: 170, limit: {max: 10}}

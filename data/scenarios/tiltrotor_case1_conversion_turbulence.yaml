@@ -17,14 +17,12 @@ initial:
   trim: {speed: 220 km/h, nacelle: 90 deg, height: 100 m, elevator: 1 deg}
 disturbances:
   turbulence: {severity: light, seed: 7}
-controller: ../controllers/tiltrotor_autopilot.yaml
+# The paper's law (eqs. 33-42) as a block diagram; the commands are its command signals.
+controller: ../controllers/tiltrotor_paper_law.yaml
 commands:
-  speed: 220 km/h
-  height: 100 m
-  heading: 0 deg
-  segments:
-    - {at: 10 s, nacelle: 0 deg}     # helicopter -> airplane: delta reaches 0 at ~100 s
-    - {at: 170 s, nacelle: 90 deg}   # airplane -> helicopter: delta reaches 90 at ~260 s
+  V_cmd: 220 km/h
+  H_cmd: 100 m
+  nacelle: {value: 90 deg, segments: [{at: 10 s, value: 0 deg}, {at: 170 s, value: 90 deg}]}  # delta reaches 0 at ~100 s, 90 at ~260 s
 metrics:
   - {name: height_error_conversion_1, of: H_err, stat: max_abs, from: 10, to: 110}
   - {name: height_error_cruise, of: H_err, stat: max_abs, from: 110, to: 170}

@@ -14,19 +14,20 @@ initial:
   # 220 km/h is beyond the elevator-at-0 trim (it needs 10.3 deg of the 10 deg cyclic): the trim holds
   # 1 deg of elevator (eq. 34 acts in every mode; the cyclic then trims at 8.9 deg, 157 kW).
   trim: {speed: 220 km/h, nacelle: 90 deg, height: 100 m, elevator: 1 deg}
-controller: ../controllers/tiltrotor_autopilot.yaml
+# The paper's law (eqs. 33-42) as a block diagram; the commands are its command signals.
+controller: ../controllers/tiltrotor_paper_law.yaml
 commands:
-  speed: 220 km/h
-  height: 100 m
-  heading: 0 deg
-  route:
-    - {north: 0, east: 0, nacelle: 0 deg}          # leg 1: convert to airplane mode
-    - {north: 8000, east: 0}                       # leg 2
-    - {north: 8000, east: -5000, nacelle: 90 deg}  # leg 3: convert back to helicopter mode
-    - {north: 0, east: -5000}                      # leg 4
-    - {north: 0, east: 0}
-  segments:
-    - {at: 5 s, route: true}
+  V_cmd: 220 km/h
+  H_cmd: 100 m
+  lat_mode: {segments: [{at: 5 s, value: 2}]}     # 2 = route
+  route_on: {segments: [{at: 5 s, value: 1}]}
+  nav:                                            # the route block's waypoints [m]; nacelle applies from that waypoint on
+    waypoints:
+      - {north: 0, east: 0, nacelle: 0 deg}          # leg 1: convert to airplane mode
+      - {north: 8000, east: 0}                       # leg 2
+      - {north: 8000, east: -5000, nacelle: 90 deg}  # leg 3: convert back to helicopter mode
+      - {north: 0, east: -5000}                      # leg 4
+      - {north: 0, east: 0}
 metrics:
   - {name: cross_track_legs, of: xtrack_leg, stat: max_abs, limit: {max: 15}}
   - {name: cross_track_leg1, of: xtrack, stat: max_abs, from: 10, to: 100, limit: {max: 15}}

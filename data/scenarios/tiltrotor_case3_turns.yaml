@@ -10,16 +10,14 @@ integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 1
 initial:
   position_g: [0, 100, 0]
   trim: {speed: 130 km/h, nacelle: 90 deg, height: 100 m}
-controller: ../controllers/tiltrotor_autopilot.yaml
+# The paper's law (eqs. 33-42) as a block diagram; the commands are its command signals.
+controller: ../controllers/tiltrotor_paper_law.yaml
 commands:
-  speed: 130 km/h
-  height: 100 m
-  heading: 0 deg
-  segments:
-    - {at: 10 s, bank: -8 deg}      # GOST: negative bank = left wing down = left turn
-    - {at: 60 s, bank: -12 deg}
-    - {at: 110 s, bank: -15 deg}
-    - {at: 160 s, heading: hold}
+  V_cmd: 130 km/h
+  H_cmd: 100 m
+  lat_mode: {segments: [{at: 10 s, value: 1}, {at: 160 s, value: 0}]}      # 1 = bank, 0 = heading
+  bank: {segments: [{at: 10 s, value: -8 deg}, {at: 60 s, value: -12 deg}, {at: 110 s, value: -15 deg}]}   # GOST: - = left
+  heading_hold: {segments: [{at: 160 s, value: 1}]}                        # hold the heading of 160 s
 metrics:
   - {name: bank_error_8, of: bank_err, stat: max_abs, from: 25, to: 60, limit: {max: 0.5}}
   - {name: bank_error_12, of: bank_err, stat: max_abs, from: 75, to: 110, limit: {max: 0.5}}

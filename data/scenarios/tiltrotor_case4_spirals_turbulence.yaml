@@ -14,16 +14,15 @@ initial:
   trim: {speed: 180 km/h, nacelle: 90 deg, height: 200 m}
 disturbances:
   turbulence: {severity: light, seed: 7}
-controller: ../controllers/tiltrotor_autopilot.yaml
+# The paper's law (eqs. 33-42) as a block diagram; the commands are its command signals.
+controller: ../controllers/tiltrotor_paper_law.yaml
 commands:
-  speed: 180 km/h
-  height: 200 m
-  heading: 0 deg
-  segments:
-    - {at: 10 s, bank: -10 deg, climb_rate: 3 m/s}     # left climbing spiral
-    - {at: 100 s, heading: hold, climb_rate: 0 m/s}
-    - {at: 110 s, bank: 10 deg, climb_rate: -3 m/s}    # right descending spiral
-    - {at: 200 s, heading: hold, climb_rate: 0 m/s}
+  V_cmd: 180 km/h
+  H_cmd: 200 m
+  lat_mode: {segments: [{at: 10 s, value: 1}, {at: 100 s, value: 0}, {at: 110 s, value: 1}, {at: 200 s, value: 0}]}
+  bank: {segments: [{at: 10 s, value: -10 deg}, {at: 110 s, value: 10 deg}]}          # left climbing, right descending
+  climb_rate: {segments: [{at: 10 s, value: 3 m/s}, {at: 100 s, value: 0 m/s}, {at: 110 s, value: -3 m/s}, {at: 200 s, value: 0 m/s}]}
+  heading_hold: {segments: [{at: 100 s, value: 1}, {at: 110 s, value: 0}, {at: 200 s, value: 1}]}
 metrics:
   - {name: bank_error_left, of: bank_err, stat: max_abs, from: 25, to: 99}
   - {name: bank_error_right, of: bank_err, stat: max_abs, from: 125, to: 199}

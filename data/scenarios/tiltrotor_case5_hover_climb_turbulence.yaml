@@ -15,13 +15,13 @@ initial:
   trim: {speed: 0 m/s, nacelle: 90 deg, height: 30 m}
 disturbances:
   turbulence: {severity: light, seed: 7, airspeed: 10 m/s}
-controller: ../controllers/tiltrotor_autopilot.yaml
+# The paper's law (eqs. 33-42) as a block diagram; the commands are its command signals.
+controller: ../controllers/tiltrotor_paper_law.yaml
 commands:
-  height: 30 m
-  segments:
-    - {at: 0 s, hover: true}
-    - {at: 30 s, hover: false, v_fwd: 8 m/s, climb_rate: 3 m/s}
-    - {at: 60 s, climb_rate: 0 m/s}
+  H_cmd: 30 m
+  lat_mode: {segments: [{at: 0 s, value: 3}, {at: 30 s, value: 4}]}   # 3 = hover position hold, 4 = low-speed forward velocity
+  v_fwd: {segments: [{at: 30 s, value: 8 m/s}]}
+  climb_rate: {segments: [{at: 30 s, value: 3 m/s}, {at: 60 s, value: 0 m/s}]}
 metrics:
   - {name: hover_position_error, of: hover_err, stat: max, from: 10, to: 30}
   - {name: hover_height_error, of: H_err, stat: max_abs, from: 10, to: 30}

@@ -4,12 +4,12 @@
 #
 # Dispersions (estimates, as in montecarlo_case5_hover_climb.yaml): mass 2085 kg +/- 3 % (1 sigma)
 # cut at +/- 10 %; CG 28 % MAC +/- 2 % MAC cut at 24-32 % MAC; a fresh turbulence seed per run.
-# Limits: those of data/scenarios/tiltrotor_case3_turns.yaml (the still-air case).
+# Limits: those of data/scenarios/tiltrotor_case3_turns_extended.yaml (the still-air case; the extended law).
 # 200 runs of 175 s: 180 s of CPU (measured, 2 threads; docs/montecarlo.md).
 study: montecarlo
 name: montecarlo_case3_turns
 description: "Paper 000 case 3 in light turbulence: 200 runs with dispersed mass, CG and turbulence seed"
-scenario: ../scenarios/tiltrotor_case3_turns_turbulence.yaml
+scenario: ../scenarios/tiltrotor_case3_turns_extended_turbulence.yaml
 runs: 200
 dispersions:
   seed: 3

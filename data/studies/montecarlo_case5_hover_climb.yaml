@@ -6,12 +6,12 @@
 # Dispersions (estimates, not from the paper): take-off mass 2085 kg +/- 3 % (1 sigma, about one
 # 80 kg passenger of the air taxi's four), cut at +/- 10 %; centre of mass 28 % MAC +/- 2 % MAC
 # (1 sigma, payload placement), cut at 24-32 % MAC; a fresh turbulence seed per run.
-# Limits: those of data/scenarios/tiltrotor_case5_hover_climb.yaml (the still-air case).
+# Limits: those of data/scenarios/tiltrotor_case5_hover_climb_extended.yaml (the still-air case; the extended law).
 # 200 runs of 70 s: 75 s of CPU (measured, 2 threads; docs/montecarlo.md).
 study: montecarlo
 name: montecarlo_case5_hover_climb
 description: "Paper 000 case 5 in light turbulence: 200 runs with dispersed mass, CG and turbulence seed"
-scenario: ../scenarios/tiltrotor_case5_hover_climb_turbulence.yaml
+scenario: ../scenarios/tiltrotor_case5_hover_climb_extended_turbulence.yaml
 runs: 200
 dispersions:
   seed: 5

@@ -248,7 +248,7 @@ TEST(SizeCaps, RowsSamplesAndControllerRateAreCheckedAtLoad) {
   c.replace(c.find("rate: 100 Hz"), 12, "rate: 1e9 Hz");
   std::ofstream(ctl) << c;
   try {
-    (void)load_scenario(ConfigNode::load_file(d.path() / "data/scenarios/tiltrotor_case1_conversion.yaml"));
+    (void)load_scenario(ConfigNode::load_file(d.path() / "data/scenarios/tiltrotor_case1_conversion_extended.yaml"));
     FAIL() << "accepted";
   } catch (const InputError& e) {
     // Refused at load, either by the controller file's own rate range or by the sample cap.

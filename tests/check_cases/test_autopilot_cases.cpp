@@ -1,6 +1,11 @@
-//! The five flight cases of paper 000 (data/scenarios/tiltrotor_case*.yaml) flown by the
-//! tiltrotor autopilot: every scenario metric must pass its stated limit, and the issue's limits
-//! are re-checked from the time history independently of the controller's own diagnostics:
+//! The five flight cases of paper 000 flown by both laws. The paper's law (the default,
+//! data/scenarios/tiltrotor_case*.yaml, block diagram data/controllers/tiltrotor_paper_law.yaml):
+//! every case completes, its metrics equal the generated table of docs/autopilot.md, and the
+//! independent checks of cases 3 and 5 below hold (the paper's law does not meet every limit of
+//! cases 1, 2 and 4: the table shows where; AutopilotPaperLaw.*). The extended law
+//! (tiltrotor_case*_extended.yaml, type tiltrotor_autopilot): every scenario metric must pass its
+//! stated limit, and the limits are re-checked from the time history independently of the
+//! controller's own diagnostics:
 //!   case 1: height within +-10 m through the conversions;
 //!   case 2: route legs within +-15 m cross-track (from the positions and the box geometry);
 //!   case 3: bank within +-0.5 deg and height within +-3 m in the steady turns, turn rate within
@@ -61,9 +66,10 @@ const CaseRun& run_case(const std::string& file) {
   return out;
 }
 
-//! The still-air column of the generated case-metrics table in docs/autopilot.md (between the
+//! A still-air column of the generated case-metrics table in docs/autopilot.md (between the
 //! CASE-METRICS markers; scripts/autopilot_case_tables.py) for one case: metric -> printed value.
-std::map<std::string, std::string> documented_metrics(const std::string& case_label) {
+//! `column`: 4 the paper's law, 6 the extended law (cells counted from the leading '|').
+std::map<std::string, std::string> documented_metrics(const std::string& case_label, std::size_t column) {
   std::ifstream f(std::filesystem::path(FDYN_SOURCE_DIR) / "docs/autopilot.md");
   const std::string text((std::istreambuf_iterator<char>(f)), {});
   const auto a = text.find("<!-- CASE-METRICS -->"), b = text.find("<!-- /CASE-METRICS -->");
@@ -77,8 +83,8 @@ std::map<std::string, std::string> documented_metrics(const std::string& case_la
       const auto i = cell.find_first_not_of(' '), j = cell.find_last_not_of(' ');
       cells.push_back(i == std::string::npos ? "" : cell.substr(i, j - i + 1));
     }
-    // "| case | metric | unit | still air | turbulence | limit |" -> cells[0] is empty
-    if (cells.size() >= 5 && cells[1] == case_label) out[cells[2]] = cells[4];
+    // "| case | metric | unit | paper still | paper turb | ext. still | ext. turb | limit |" -> cells[0] is empty
+    if (cells.size() > column && cells[1] == case_label && !cells[column].empty()) out[cells[2]] = cells[column];
   }
   return out;
 }
@@ -89,7 +95,9 @@ std::map<std::string, std::string> documented_metrics(const std::string& case_la
 void expect_docs_current(const std::string& file, const CaseRun& c) {
   std::string label = file.substr(0, file.find(".yaml"));
   label = label.substr(label.find("case"));
-  const auto doc = documented_metrics(label);
+  std::size_t column = 4;
+  if (const auto e = label.find("_extended"); e != std::string::npos) label = label.substr(0, e), column = 6;
+  const auto doc = documented_metrics(label, column);
   ASSERT_FALSE(doc.empty()) << "docs/autopilot.md has no rows for " << label << " (run scripts/autopilot_case_tables.py)";
   for (const auto& [name, m] : c.metrics.items()) {
     const auto it = doc.find(name);
@@ -167,7 +175,7 @@ double expect_power_near_trim(const CaseRun& c, const Steady& s, double tol = 0.
 }
 
 TEST(AutopilotCase5, HoverHoldsPositionThenClimbs) {
-  const CaseRun& c = run_case("tiltrotor_case5_hover_climb.yaml");
+  const CaseRun& c = run_case("tiltrotor_case5_hover_climb_extended.yaml");
   expect_all_metrics_pass(c);
   // Hover with position hold: within 0.5 m of the initial point (x_g, z_g) = (0, 0) [issue limit].
   const auto t = c.h.column("t"), x = c.h.column("x_g"), z = c.h.column("z_g"), y = c.h.column("y_g");
@@ -189,7 +197,7 @@ TEST(AutopilotCase5, HoverHoldsPositionThenClimbs) {
 }
 
 TEST(AutopilotCase3, SteadyLeftTurnsAtCommandedBank) {
-  const CaseRun& c = run_case("tiltrotor_case3_turns.yaml");
+  const CaseRun& c = run_case("tiltrotor_case3_turns_extended.yaml");
   expect_all_metrics_pass(c);
   struct W { double bank_deg, from, to; };
   for (const W w : {W{-8.0, 25.0, 59.0}, W{-12.0, 75.0, 109.0}, W{-15.0, 125.0, 159.0}}) {
@@ -222,7 +230,7 @@ TEST(AutopilotCase3, SteadyLeftTurnsAtCommandedBank) {
 }
 
 TEST(AutopilotCase1, ConversionsHoldHeight) {
-  const CaseRun& c = run_case("tiltrotor_case1_conversion.yaml");
+  const CaseRun& c = run_case("tiltrotor_case1_conversion_extended.yaml");
   expect_all_metrics_pass(c);
   EXPECT_LT(max_abs_dev(c.h, "y_g", 100.0, 0.0, 280.0), 10.0);  // issue: +-10 m through the conversions
   // Conversion time ~ 90 s at 1 deg/s: delta below 1 deg from ~ 100 s, back above 89 deg by ~ 260 s.
@@ -242,7 +250,7 @@ TEST(AutopilotCase1, ConversionsHoldHeight) {
 }
 
 TEST(AutopilotCase4, ClimbingAndDescendingSpirals) {
-  const CaseRun& c = run_case("tiltrotor_case4_spirals.yaml");
+  const CaseRun& c = run_case("tiltrotor_case4_spirals_extended.yaml");
   expect_all_metrics_pass(c);
   EXPECT_LT(max_abs_dev(c.h, "gamma", -10.0, 25.0, 99.0), 0.5);
   EXPECT_LT(max_abs_dev(c.h, "gamma", 10.0, 125.0, 199.0), 0.5);
@@ -262,7 +270,7 @@ TEST(AutopilotCase4, ClimbingAndDescendingSpirals) {
 }
 
 TEST(AutopilotCase2, BoxRouteWithConversions) {
-  const CaseRun& c = run_case("tiltrotor_case2_box.yaml");
+  const CaseRun& c = run_case("tiltrotor_case2_box_extended.yaml");
   expect_all_metrics_pass(c);
   // Cross-track from the positions and the box geometry (north 8 km, west 5 km), on each leg
   // once 60 s have passed since the leg began (the turn onto it): within 15 m [issue].
@@ -295,6 +303,50 @@ TEST(AutopilotCases, FdynRunFliesCase5WithExitCode0) {
   EXPECT_TRUE(std::filesystem::exists(d.path() / "out/history.csv"));
 }
 
+// The paper's law, the default of the five cases: each completes, its figures are those of the
+// generated table (run_case), and the checks below are independent of its diagnostics.
+TEST(AutopilotPaperLaw, FiveCasesFlyAsTheGeneratedTableSays) {
+  for (const char* f : {"tiltrotor_case1_conversion.yaml", "tiltrotor_case2_box.yaml", "tiltrotor_case4_spirals.yaml"}) {
+    const CaseRun& c = run_case(f);
+    EXPECT_TRUE(c.stop_reason.empty()) << f << ": " << c.stop_reason;
+  }
+  // Case 1 converts both ways: airplane mode reached, helicopter mode again at the end.
+  const CaseRun& c1 = run_case("tiltrotor_case1_conversion.yaml");
+  EXPECT_LT(c1.h.column("delta_nacelle").back(), 90.01);
+  EXPECT_GT(c1.h.column("delta_nacelle").back(), 89.5);
+  // Case 3: the heading rate from the unwrapped yaw angle against g tan(gamma)/V, mean of the
+  // measured bank and airspeed, within 2 % in the 15 deg turn; the bank within 0.5 deg.
+  const CaseRun& c3 = run_case("tiltrotor_case3_turns.yaml");
+  EXPECT_TRUE(c3.stop_reason.empty()) << c3.stop_reason;
+  {
+    const auto t = c3.h.column("t"), psi = c3.h.column("psi"), gam = c3.h.column("gamma"), V = c3.h.column("V");
+    double unwrapped = 0.0, prev = 0.0, t0 = -1.0, t1 = 0.0, kin = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < 125.0 || t[i] > 159.0) continue;
+      if (t0 < 0) t0 = t[i];
+      else unwrapped += std::remainder(psi[i] - prev, 360.0);
+      prev = psi[i];
+      t1 = t[i];
+      kin += kG * std::tan(deg2rad(-gam[i])) / V[i];
+      ++n;
+    }
+    EXPECT_NEAR(deg2rad(unwrapped) / (t1 - t0) / (kin / n), 1.0, 0.02);
+    EXPECT_LT(max_abs_dev(c3.h, "gamma", -15.0, 125.0, 159.0), 0.5);
+  }
+  // Case 5: hover within 0.5 m of the initial point, then 90 m climbed within 3 m.
+  const CaseRun& c5 = run_case("tiltrotor_case5_hover_climb.yaml");
+  EXPECT_TRUE(c5.stop_reason.empty()) << c5.stop_reason;
+  {
+    const auto t = c5.h.column("t"), x = c5.h.column("x_g"), z = c5.h.column("z_g");
+    double e = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] <= 30.0) e = std::max(e, std::hypot(x[i], z[i]));
+    EXPECT_LT(e, 0.5);
+    EXPECT_NEAR(value_at(c5.h, "y_g", 65.0) - 30.0, 90.0, 3.0);
+  }
+}
+
 // Step convergence of the scenarios' integration policy (RK4 5 ms = 2 steps per 10 ms controller
 // period, 15.7 steps per revolution at 80 rad/s): case 5 (hover, then climb) flown again at half the
 // step. Reference: the half-step run (RK4's error falls 32x per halving, so it is the more exact
@@ -302,9 +354,9 @@ TEST(AutopilotCases, FdynRunFliesCase5WithExitCode0) {
 // deg, kW) plus 1e-4 relative — far inside the limits the metrics are judged by (0.5 m, 1 m/s).
 // Measured: hover position 2.1e-4 m, climb speed 6.5e-5 m/s, peak power 5e-3 kW (8e-6 relative).
 TEST(AutopilotCases, ScenarioStepPolicyIsConverged) {
-  Scenario s = load_scenario(kDir / "tiltrotor_case5_hover_climb.yaml");
+  Scenario s = load_scenario(kDir / "tiltrotor_case5_hover_climb_extended.yaml");
   ASSERT_NEAR(s.run.integrator.step, 0.005, 1e-12);
-  const CaseRun& c = run_case("tiltrotor_case5_hover_climb.yaml");
+  const CaseRun& c = run_case("tiltrotor_case5_hover_climb_extended.yaml");
   s.run.integrator.step *= 0.5;
   const RunResult fine = simulate(*s.vehicle, s.environment, s.x0, s.u0, s.controllers, s.run);
   ASSERT_TRUE(fine.stop_reason.empty()) << fine.stop_reason;

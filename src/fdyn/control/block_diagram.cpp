@@ -92,6 +92,7 @@ class BlockDiagramBuilder {
   //! Further outputs (name, unit) of the blocks that have them, as `<block>.<port>`.
   static std::vector<std::pair<std::string, std::string>> ports_of(const std::string& type) {
     if (type == "rotate2d") return {{"right", ""}};
+    if (type == "actuator") return {{"saturated", "-"}};
     if (type == "route")
       return {{"cross_track", "m"}, {"cross_track_settled", "m"}, {"leg", "-"}, {"speed", "m/s"}, {"height", "m"},
               {"nacelle", "deg"}};
@@ -173,7 +174,10 @@ class BlockDiagramBuilder {
     auto c = n_.get("commands");
     std::vector<std::string> names = c ? c->keys() : std::vector<std::string>{};
     if (ov_) {
-      ov_->expect_keys(names);  // unknown command names rejected with a hint
+      std::vector<std::string> allowed = names;  // and the route blocks: their waypoints are commands too
+      for (const auto& bn : block_nodes_)
+        if (bn.has("type") && bn["type"].string() == "route") allowed.push_back(bn["name"].string());
+      ov_->expect_keys(allowed);  // unknown command names rejected with a hint
     }
     for (const auto& k : names) {
       const ConfigNode def = (*c)[k];
@@ -204,8 +208,8 @@ class BlockDiagramBuilder {
       case Kind::delay: return {"input", "initial", "initialize"};
       case Kind::switch_: return {"inputs", "control", "threshold"};
       case Kind::blend: return {"inputs", "control", "from", "to", "weight"};
-      case Kind::lookup1d: return {"input", "table"};
-      case Kind::lookup2d: return {"inputs", "table"};
+      case Kind::lookup1d: return {"input", "table", "table_from", "units"};
+      case Kind::lookup2d: return {"inputs", "table", "table_from", "units"};
       case Kind::initial: return {"input"};
       case Kind::constant: return {"value"};
       case Kind::function: return {"input", "inputs", "op", "angles", "period"};
@@ -388,6 +392,7 @@ class BlockDiagramBuilder {
         if (auto v = bn.get("dead_zone")) a.dead_zone = v->non_negative();
         b.filter = a.make_zoh(T);
         b.nstate = Actuator::kStates;
+        b.ports = {index_[b.name + ".saturated"]};
         b.feedthrough = false;
         break;
       }
@@ -415,14 +420,27 @@ class BlockDiagramBuilder {
           if (b.x0 == b.x1) bn["to"].fail("a value different from 'from'");
         }
         break;
-      case Kind::lookup1d:
+      case Kind::lookup1d: {
         b.in = {ref(bn["input"])};
-        b.t1 = read_table1d(bn["table"], Dim::none, Dim::none);
+        const auto [t, u] = table_node(bn, 2);
+        const Table1D si = read_table1d(t, u[0].dim, u[1].dim);
+        std::vector<double> x, y;
+        for (double xi : si.x()) x.push_back(xi / u[0].factor), y.push_back(si(xi) / u[1].factor);
+        b.t1 = Table1D(x, y);
         break;
-      case Kind::lookup2d:
+      }
+      case Kind::lookup2d: {
         inputs(bn, b, 2);
-        b.t2 = read_table2d(bn["table"], Dim::none, Dim::none, Dim::none);
+        const auto [t, u] = table_node(bn, 3);
+        const Table2D si = read_table2d(t, u[0].dim, u[1].dim, u[2].dim);
+        std::vector<double> x, y, v;
+        for (double xi : si.x()) x.push_back(xi / u[0].factor);
+        for (double yj : si.y()) y.push_back(yj / u[1].factor);
+        for (double xi : si.x())
+          for (double yj : si.y()) v.push_back(si(xi, yj) / u[2].factor);
+        b.t2 = Table2D(x, y, v);
         break;
+      }
       case Kind::initial:
         b.in = {ref(bn["input"])};
         b.nstate = 1;
@@ -450,6 +468,48 @@ class BlockDiagramBuilder {
         break;
       case Kind::route: read_route(bn, b); break;
     }
+  }
+
+  struct TableUnit {
+    Dim dim = Dim::none;
+    double factor = 1.0;  //!< SI per signal unit
+  };
+  //! The table node of a lookup block: `table:` inline, or `table_from: {file, path}` (a table in
+  //! another YAML file, e.g. a controller's generated trim tables; path: keys joined by '.').
+  //! `units: [x, (y,) value]` are the signals' units: the table may then give its numbers in any
+  //! unit of the same dimension ("0 deg", "220 km/h"); without, its numbers are plain.
+  std::pair<ConfigNode, std::vector<TableUnit>> table_node(const ConfigNode& bn, std::size_t n) {
+    std::vector<TableUnit> u(n);
+    if (auto us = bn.get("units")) {
+      const auto items = us->items(n, n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::string name = items[i].string();
+        bool found = false;
+        for (Dim d : {Dim::angle, Dim::angular_rate, Dim::velocity, Dim::length, Dim::time, Dim::acceleration, Dim::force,
+                      Dim::moment, Dim::power, Dim::rotor_speed, Dim::frequency, Dim::mass}) {
+          if (auto f = unit_factor(d, name)) {
+            u[i] = {d, *f};
+            found = true;
+            break;
+          }
+        }
+        if (!found && name != "1" && name != "-") items[i].fail("a unit such as deg, m/s, km/h, m, N, kW ('1' for none)");
+      }
+    }
+    if (bn.has("table") == bn.has("table_from")) bn.fail("exactly one of 'table' or 'table_from: {file, path}'");
+    if (auto t = bn.get("table")) return {*t, u};
+    const ConfigNode f = bn["table_from"];
+    f.expect_keys({"file", "path"});
+    const std::filesystem::path file = bn.file().parent_path() / f["file"].string();
+    if (!std::filesystem::exists(file)) f["file"].fail("an existing file (no '" + file.string() + "')");
+    ConfigNode node = ConfigNode::load_file(file);
+    std::string path = f["path"].string(), key;
+    std::istringstream ks(path);
+    while (std::getline(ks, key, '.')) {
+      if (!node.is_map() || !node.has(key)) f["path"].fail("a path of keys in " + file.string() + " (no '" + key + "' in '" + path + "')");
+      node = node[key];
+    }
+    return {node, u};
   }
 
   static double angle_unit(const ConfigNode& bn) {
@@ -497,7 +557,11 @@ class BlockDiagramBuilder {
       b.in.push_back(ref(*a));
       r->has_active = true;
     }
-    for (const auto& e : bn["waypoints"].items(2)) {
+    // a scenario's `commands: {<route block>: {waypoints: [...], closed: ...}}` replaces the file's
+    const bool over = ov_ && ov_->has(b.name);
+    const ConfigNode rn = over ? (*ov_)[b.name] : bn;
+    if (over) rn.expect_keys({"waypoints", "closed"});
+    for (const auto& e : rn["waypoints"].items(2)) {
       if (!e.is_map()) e.fail("a waypoint {north:, east:, speed:, height:, nacelle:}");
       e.expect_keys({"north", "east", "speed", "height", "nacelle"});
       RouteWaypoint w;
@@ -510,7 +574,7 @@ class BlockDiagramBuilder {
         e.fail("a waypoint different from the previous one (a leg of zero length)");
       r->route.waypoints.push_back(w);
     }
-    r->route.closed = bn.boolean_or("closed", false);
+    r->route.closed = rn.boolean_or("closed", over ? bn.boolean_or("closed", false) : false);
     r->route.switch_bank = bn["switch_bank"].in_range(deg2rad(1.0), deg2rad(60.0), Dim::angle);
     r->settle_time = bn.has("settle_time") ? bn["settle_time"].non_negative(Dim::time) : 0.0;
     r->k_cross_track = deg2rad(bn["cross_track_gain"].non_negative());  // deg of course per m
@@ -522,6 +586,7 @@ class BlockDiagramBuilder {
       if (auto v = i->get("nacelle")) r->initial_nacelle = rad2deg(v->in_range(0.0, 0.5 * kPi, Dim::angle));
     }
     b.route = r;
+    b.angle = kPi / 180.0;  // the course command in deg, like the vehicle's angles
     b.nstate = 5;
     for (const auto& p : ports_of("route")) b.ports.push_back(index_[b.name + "." + p.first]);
     if (!bn.has("unit")) units_[static_cast<std::size_t>(b.out)] = "deg";

@@ -111,7 +111,7 @@ class BlockDiagram final : public Controller {
  private:
   friend class BlockDiagramBuilder;
   void evaluate(double t, double* sig, const double* st, std::uint64_t k) const;
-  void update_states(double t, const double* sig, double* st) const;
+  void update_states(double t, double* sig, double* st) const;  //!< also writes state-phase ports
   void set_steady_states(const double* sig, double* st) const;
   void load_sources(double t, const Vec& y, double* sig) const;
 

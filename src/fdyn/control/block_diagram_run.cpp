@@ -167,16 +167,19 @@ void BlockDiagram::evaluate(double t, double* sig, const double* st, std::uint64
   }
 }
 
-void BlockDiagram::update_states(double t, const double* sig, double* st) const {
+void BlockDiagram::update_states(double t, double* sig, double* st) const {
   for (const auto& b : blocks_) {
     double* x = st + b.state;
     const double u = b.in.empty() ? 0.0 : sig[b.in[0]];
     switch (b.kind) {
+      case Kind::actuator:  // `saturated`: this sample's command at or beyond a position limit (read at the next)
+        b.act.step(b.filter, u, x);
+        sig[b.ports[0]] = u >= b.act.max || u <= b.act.min ? 1.0 : 0.0;
+        break;
       case Kind::rate_limiter: x[0] = sig[b.out]; break;
       case Kind::delay: x[0] = u; break;
       case Kind::transfer_function:
       case Kind::sensor: b.filter.step(u, x); break;
-      case Kind::actuator: b.act.step(b.filter, u, x); break;
       case Kind::integrator: {
         double rate = b.k * u;
         if (b.aw != BlockDiagram::AntiWindup::none) {

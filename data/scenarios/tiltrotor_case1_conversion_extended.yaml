@@ -1,0 +1,38 @@
+# The extended law (data/controllers/tiltrotor_autopilot.yaml, type: tiltrotor_autopilot) flying
+# the case of tiltrotor_case1_conversion.yaml (the paper's law); docs/autopilot.md compares the two.
+# Paper 000, flight case 1: level flight at 220 km/h, conversion helicopter -> airplane
+# (nacelles 90 -> 0 deg at the vehicle's 1 deg/s, ~90 s), cruise in airplane mode, and the
+# conversion back airplane -> helicopter, height 100 m held by the autopilot throughout.
+# Initial state: helicopter-mode level trim at 220 km/h (`initial: {trim:}`: the vehicle file's individual-blade rotors, settled).
+name: tiltrotor_case1_conversion_extended
+description: "Paper 000 case 1: conversion helicopter -> airplane -> helicopter in level flight at 220 km/h, extended law"
+vehicle: ../vehicles/tiltrotor_paper000.yaml
+duration: 280 s
+output_rate: 10
+integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
+initial:
+  position_g: [0, 100, 0]
+  # 220 km/h is beyond the elevator-at-0 trim (it needs 10.3 deg of the 10 deg cyclic): the trim holds
+  # 1 deg of elevator (eq. 34 acts in every mode; the cyclic then trims at 8.9 deg, 157 kW).
+  trim: {speed: 220 km/h, nacelle: 90 deg, height: 100 m, elevator: 1 deg}
+controller: ../controllers/tiltrotor_autopilot.yaml
+commands:
+  speed: 220 km/h
+  height: 100 m
+  heading: 0 deg
+  segments:
+    - {at: 10 s, nacelle: 0 deg}     # helicopter -> airplane: delta reaches 0 at ~100 s
+    - {at: 170 s, nacelle: 90 deg}   # airplane -> helicopter: delta reaches 90 at ~260 s
+metrics:
+  - {name: height_error_conversion_1, of: H_err, stat: max_abs, from: 10, to: 110, limit: {max: 10}}
+  - {name: height_error_cruise, of: H_err, stat: max_abs, from: 110, to: 170, limit: {max: 10}}
+  - {name: height_error_conversion_2, of: H_err, stat: max_abs, from: 170, to: 280, limit: {max: 10}}
+  - {name: speed_error_max, of: V_err, stat: max_abs, limit: {max: 5}}
+  - {name: speed_error_rms, of: V_err, stat: rms_dev, reference: 0}
+  - {name: heading_error, of: psi, stat: max_abs, limit: {max: 2}}
+  - {name: airplane_mode_reached, of: ap_mode, stat: max, limit: {min: 2}}
+  - {name: delta_min, of: delta_nacelle, stat: min, limit: {max: 0.5}}
+  - {name: delta_final, of: delta_nacelle, stat: final, limit: {min: 89.5}}
+  - {name: pitch_range, of: theta, stat: range}
+  - {name: peak_power, of: power_total, stat: max, limit: {max: 800}}
+  - {name: saturation_time, of: sat_time, stat: final}

@@ -1,0 +1,44 @@
+# The extended law (data/controllers/tiltrotor_autopilot.yaml, type: tiltrotor_autopilot) flying
+# the case of tiltrotor_case4_spirals_turbulence.yaml (the paper's law); docs/autopilot.md compares the two.
+# Variant of tiltrotor_case4_spirals_extended.yaml in light Dryden turbulence (MIL-F-8785C, seed 7; README.md):
+# the same commands, the metrics without limits (README.md compares them with the still-air run).
+# Paper 000, flight case 4: a left climbing and a right descending spiral in helicopter mode,
+# 10 deg bank, 180 km/h (climb / descent rate 3 m/s, chosen: the paper does not state it).
+# Initial state: helicopter-mode level trim at 180 km/h.
+name: tiltrotor_case4_spirals_extended_turbulence
+description: "Paper 000 case 4: left climbing and right descending spirals, helicopter mode, 10 deg bank, 180 km/h, in light Dryden turbulence, extended law"
+vehicle: ../vehicles/tiltrotor_paper000.yaml
+duration: 215 s
+output_rate: 10
+integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
+initial:
+  position_g: [0, 200, 0]
+  trim: {speed: 180 km/h, nacelle: 90 deg, height: 200 m}
+disturbances:
+  turbulence: {severity: light, seed: 7}
+controller: ../controllers/tiltrotor_autopilot.yaml
+commands:
+  speed: 180 km/h
+  height: 200 m
+  heading: 0 deg
+  segments:
+    - {at: 10 s, bank: -10 deg, climb_rate: 3 m/s}     # left climbing spiral
+    - {at: 100 s, heading: hold, climb_rate: 0 m/s}
+    - {at: 110 s, bank: 10 deg, climb_rate: -3 m/s}    # right descending spiral
+    - {at: 200 s, heading: hold, climb_rate: 0 m/s}
+metrics:
+  - {name: bank_error_left, of: bank_err, stat: max_abs, from: 25, to: 99}
+  - {name: bank_error_right, of: bank_err, stat: max_abs, from: 125, to: 199}
+  - {name: height_error_left, of: H_err, stat: max_abs, from: 25, to: 99}
+  - {name: height_error_right, of: H_err, stat: max_abs, from: 125, to: 199}
+  - {name: speed_error_left, of: V_err, stat: max_abs, from: 25, to: 99}
+  - {name: speed_error_right, of: V_err, stat: max_abs, from: 125, to: 199}
+  - {name: speed_error_all, of: V_err, stat: max_abs}
+  - {name: turn_rate_ratio_left, of: turn_rate_ratio, stat: mean, from: 25, to: 99}
+  - {name: turn_rate_ratio_right, of: turn_rate_ratio, stat: mean, from: 125, to: 199}
+  - {name: turn_radius_ratio_left, of: turn_radius_ratio, stat: mean, from: 25, to: 99}
+  - {name: turn_radius_ratio_right, of: turn_radius_ratio, stat: mean, from: 125, to: 199}
+  - {name: height_gain, of: y_g, stat: rise}          # 3 m/s x 90 s = 270 m commanded
+  - {name: final_height_error, of: H_err, stat: final}
+  - {name: peak_power, of: power_total, stat: max}
+  - {name: saturation_time, of: sat_time, stat: final}

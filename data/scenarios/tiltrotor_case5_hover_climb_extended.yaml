@@ -1,0 +1,30 @@
+# The extended law (data/controllers/tiltrotor_autopilot.yaml, type: tiltrotor_autopilot) flying
+# the case of tiltrotor_case5_hover_climb.yaml (the paper's law); docs/autopilot.md compares the two.
+# Paper 000, flight case 5: hover, then climb at low forward speed (helicopter mode).
+# Hover with position hold at 30 m for 30 s, then 8 m/s forward ground speed and 3 m/s climb.
+# Initial state: the hover trim at 30 m.
+name: tiltrotor_case5_hover_climb_extended
+description: "Paper 000 case 5: hover with position hold, then climb at 3 m/s with 8 m/s forward speed, extended law"
+vehicle: ../vehicles/tiltrotor_paper000.yaml
+duration: 70 s
+output_rate: 20
+# Individual blades (the vehicle file's fidelity): 2 ms RK4 = 39 steps per rotor revolution.
+integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
+initial:
+  position_g: [0, 30, 0]
+  trim: {speed: 0 m/s, nacelle: 90 deg, height: 30 m}
+controller: ../controllers/tiltrotor_autopilot.yaml
+commands:
+  height: 30 m
+  segments:
+    - {at: 0 s, hover: true}
+    - {at: 30 s, hover: false, v_fwd: 8 m/s, climb_rate: 3 m/s}
+    - {at: 60 s, climb_rate: 0 m/s}
+metrics:
+  - {name: hover_position_error, of: hover_err, stat: max, from: 10, to: 30, limit: {max: 0.5}}
+  - {name: hover_height_error, of: H_err, stat: max_abs, from: 10, to: 30, limit: {max: 0.5}}
+  - {name: climb_height_error, of: H_err, stat: max_abs, from: 40, to: 60, limit: {max: 3.0}}
+  - {name: climb_speed_error, of: vel_err, stat: max_abs, from: 45, to: 60, limit: {max: 1.0}}
+  - {name: heading_drift, of: psi, stat: max_abs, limit: {max: 2.0}}
+  - {name: peak_power, of: power_total, stat: max, limit: {max: 800}}
+  - {name: saturation_time, of: sat_time, stat: final}
