@@ -181,7 +181,7 @@ blocks:
   - {name: tan_ga, type: function, op: tan, input: ga_m, angles: deg}
   - {name: V_safe, type: function, op: max, inputs: [V_m, one]}       # no division by 0 in hover (unused there)
   - {name: g_over_V, type: function, op: divide, inputs: [g_deg, V_safe]}
-  - {name: g_deg, type: constant, value: -561.88}                    # -g * 180/pi [deg m/s^2]: 9.80665 m/s^2
+  - {name: g_deg, type: constant, value: -561.8796561619687}        # -g * 180/pi [deg m/s^2], g = 9.80665 m/s^2
   - {name: rate_kin0, type: product, inputs: [tan_ga, g_over_V]}
   - {name: rate_kin1, type: switch, inputs: [rate_kin0, zero], control: V_m, threshold: 5}   # 5 m/s = extended law
   - {name: rate_kin, type: product, inputs: [rate_kin1, fwd_flight]}     # hover / low speed: heading hold

@@ -148,7 +148,7 @@ void autopilot_law(const AutopilotParams& p, const AutopilotRefs& r, const doubl
   const double gam = m[ap::kGamma], th = m[ap::kTheta];
   double psi_dot = 0.0;
   if (!r.heading_yaw && V > kMinAirspeedForCoordination) psi_dot = -p.gravity * std::tan(gam) / V;
-  const Vec3 w_turn = dcm_body_from_normal(EulerAngles{psi, th, gam}) * Vec3(0.0, psi_dot, 0.0);
+  const Vec3 w_turn = dcm_body_from_normal(EulerAngles{th, psi, gam}) * Vec3(0.0, psi_dot, 0.0);
   const double wx = m[ap::kWx] - w_turn.x(), wy = m[ap::kWy] - w_turn.y(), wz = m[ap::kWz] - w_turn.z();
 
   // Pitch, eqs. 33-34.

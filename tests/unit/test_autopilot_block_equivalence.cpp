@@ -1,0 +1,105 @@
+// The block-diagram format reproduces the C++ law: a block diagram written to be the extended
+// law's inner loops (eqs. 33-38 with its integrals, turn-rate compensation, cyclic overflow to
+// the elevator, trim feed-forward) at one design point (helicopter mode, 130 km/h, sea level;
+// tests/fixtures/controllers/extended_inner_loops_130kmh.yaml) gives the same effector commands
+// as autopilot_law() of data/controllers/tiltrotor_autopilot.yaml, sample by sample with the
+// integrators running, on the same measured inputs (arbitrary sinusoids in attitude, rates and
+// sideslip, one stretch driving the cyclic into its overflow). Tolerance 1e-12 rad (round-off:
+// the block diagram works in deg, the C++ law in rad). A wrong gain, sign or term shows as
+// ~1e-3 rad.
+#include "fdyn/build_info.hpp"
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fdyn/control/block_diagram.hpp"
+#include "fdyn/models/tiltrotor/tiltrotor_autopilot.hpp"
+#include "../support/tiltrotor_fixture.hpp"
+
+using namespace fdyn;
+
+namespace {
+//! The tiltrotor's seven effector inputs and the standard outputs, nothing else.
+class Effectors final : public Vehicle {
+ public:
+  std::string type() const override { return "effectors"; }
+  std::string name() const override { return "effectors"; }
+  const std::vector<Signal>& states() const override { return st_; }
+  const std::vector<Signal>& inputs() const override { return in_; }
+  const std::vector<Signal>& outputs() const override { return standard_output_signals(); }
+  Vec initial_state(const InitialCondition&, const Environment&) const override { return Vec::Zero(1); }
+  Vec default_input() const override { return Vec::Zero(7); }
+  void derivatives(double, const Vec&, const Vec&, const Environment&, Vec& xd) const override { xd = Vec::Zero(1); }
+  void output(double, const Vec&, const Vec&, const Environment&, Vec& y) const override { y = Vec::Zero(kStandardOutputCount); }
+
+ private:
+  std::vector<Signal> st_{{"x", "1"}};
+  std::vector<Signal> in_{{"collective", "rad"}, {"long_cyclic", "rad"}, {"diff_collective", "rad"}, {"diff_cyclic", "rad"},
+                          {"elevator", "rad"},   {"aileron", "rad"},     {"rudder", "rad"}};
+};
+}  // namespace
+
+TEST(AutopilotBlockEquivalence, InnerLoopsEqualTheCppLaw) {
+  const auto root = std::filesystem::path(FDYN_SOURCE_DIR);
+  const AutopilotParams p =
+      read_autopilot_params(ConfigNode::load_file(root / "data/controllers/tiltrotor_autopilot.yaml"), test::tiltrotor_averaged());
+  const Effectors veh;
+  const auto bd = load_block_diagram_file(root / "tests/fixtures/controllers/extended_inner_loops_130kmh.yaml", veh);
+  ASSERT_NEAR(bd->period(), p.period, 1e-15);
+
+  const double V = 130.0 / 3.6, T = p.period;
+  AutopilotRefs r;
+  r.V = V;
+  r.H = 0.0;
+  r.lateral = ap::kLatBank;
+  r.gamma = 0.0;
+  double xi[ap::kIntCount] = {};
+  const double th0 = p.trim_theta(0.5 * kPi, V);
+
+  Vec x = Vec::Zero(1), y = Vec::Zero(kStandardOutputCount), u = Vec::Zero(7);
+  auto measured = [&](double t, double* m) {
+    for (int i = 0; i < ap::kMeasCount; ++i) m[i] = 0.0;
+    const double overflow = (t > 1.0 && t < 1.5) ? deg2rad(45.0) : 0.0;  // cyclic past 9.5 deg
+    m[ap::kTheta] = th0 + deg2rad(2.0) * std::sin(0.7 * t) + overflow;
+    m[ap::kGamma] = deg2rad(3.0) * std::sin(0.5 * t + 1.0);
+    m[ap::kPsi] = deg2rad(10.0);
+    m[ap::kWx] = deg2rad(4.0) * std::sin(1.3 * t);
+    m[ap::kWy] = deg2rad(2.0) * std::cos(0.9 * t);
+    m[ap::kWz] = deg2rad(3.0) * std::sin(1.1 * t + 0.3);
+    m[ap::kV] = V;
+    m[ap::kBeta] = deg2rad(1.5) * std::sin(0.4 * t);
+    m[ap::kDelta] = 0.5 * kPi;
+    // the same values as vehicle outputs (deg, deg/s, m/s, m; vehicle/vehicle.hpp order)
+    y(6) = V;
+    y(8) = rad2deg(m[ap::kBeta]);
+    y(9) = rad2deg(m[ap::kTheta]);
+    y(10) = rad2deg(m[ap::kPsi]);
+    y(11) = rad2deg(m[ap::kGamma]);
+    y(12) = rad2deg(m[ap::kWx]);
+    y(13) = rad2deg(m[ap::kWy]);
+    y(14) = rad2deg(m[ap::kWz]);
+    y(15) = 0.0;
+  };
+  double m[ap::kMeasCount];
+  measured(0.0, m);
+  Vec z = bd->initial_state(0.0, x, y, u);
+  double worst = 0.0, largest = 0.0;
+  int overflowed = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double t = k * T;
+    measured(t, m);
+    double uc[ap::kEffCount], xid[ap::kIntCount];
+    autopilot_law(p, r, m, xi, uc, xid);
+    for (int i = 0; i < ap::kIntCount; ++i) xi[i] = std::clamp(xi[i] + T * xid[i], -p.integrator_limit[i], p.integrator_limit[i]);
+    bd->update(t, x, y, z, u);
+    for (int i = 0; i < ap::kEffCount; ++i) {
+      worst = std::max(worst, std::abs(u(i) - uc[i]));
+      largest = std::max(largest, std::abs(uc[i]));
+      EXPECT_NEAR(u(i), uc[i], 1e-12) << "effector " << i << " at t = " << t;
+    }
+    if (std::abs(uc[tr::kLongCyclic] - deg2rad(9.5)) < 1e-12) ++overflowed;
+  }
+  EXPECT_GT(overflowed, 10);          // the overflow path was exercised
+  EXPECT_GT(largest, deg2rad(5.0));   // commands of a real size, not all zero
+  std::printf("[ equal    ] block diagram vs C++ law: max |du| = %.2e rad over 300 samples\n", worst);
+}
