@@ -1,7 +1,7 @@
 //! The five flight cases of paper 000 flown by both laws. The paper's law (the default,
 //! data/scenarios/tiltrotor_case*.yaml, block diagram data/controllers/tiltrotor_paper_law.yaml):
 //! every case completes, its metrics equal the generated table of docs/autopilot.md, and the
-//! independent checks of cases 3 and 5 below hold (the paper's law does not meet every limit of
+//! independent checks below hold (the paper's law does not meet every limit of
 //! cases 1, 2 and 4: the table shows where; AutopilotPaperLaw.*). The extended law
 //! (tiltrotor_case*_extended.yaml, type tiltrotor_autopilot): every scenario metric must pass its
 //! stated limit, and the limits are re-checked from the time history independently of the
@@ -304,47 +304,52 @@ TEST(AutopilotCases, FdynRunFliesCase5WithExitCode0) {
 }
 
 // The paper's law, the default of the five cases: each completes, its figures are those of the
-// generated table (run_case), and the checks below are independent of its diagnostics.
-TEST(AutopilotPaperLaw, FiveCasesFlyAsTheGeneratedTableSays) {
-  for (const char* f : {"tiltrotor_case1_conversion.yaml", "tiltrotor_case2_box.yaml", "tiltrotor_case4_spirals.yaml"}) {
+// generated table (run_case checks them), and the checks below are independent of its diagnostics.
+TEST(AutopilotPaperLaw, ConversionCasesComplete) {
+  for (const char* f : {"tiltrotor_case1_conversion.yaml", "tiltrotor_case2_box.yaml"}) {
     const CaseRun& c = run_case(f);
     EXPECT_TRUE(c.stop_reason.empty()) << f << ": " << c.stop_reason;
+    // converted both ways: airplane mode reached, helicopter mode again at the end
+    const auto d = c.h.column("delta_nacelle");
+    EXPECT_LT(*std::min_element(d.begin(), d.end()), 0.5) << f;
+    EXPECT_GT(d.back(), 89.5) << f;
   }
-  // Case 1 converts both ways: airplane mode reached, helicopter mode again at the end.
-  const CaseRun& c1 = run_case("tiltrotor_case1_conversion.yaml");
-  EXPECT_LT(c1.h.column("delta_nacelle").back(), 90.01);
-  EXPECT_GT(c1.h.column("delta_nacelle").back(), 89.5);
+}
+
+TEST(AutopilotPaperLaw, TurnsAtTheKinematicTurnRate) {
   // Case 3: the heading rate from the unwrapped yaw angle against g tan(gamma)/V, mean of the
   // measured bank and airspeed, within 2 % in the 15 deg turn; the bank within 0.5 deg.
   const CaseRun& c3 = run_case("tiltrotor_case3_turns.yaml");
   EXPECT_TRUE(c3.stop_reason.empty()) << c3.stop_reason;
-  {
-    const auto t = c3.h.column("t"), psi = c3.h.column("psi"), gam = c3.h.column("gamma"), V = c3.h.column("V");
-    double unwrapped = 0.0, prev = 0.0, t0 = -1.0, t1 = 0.0, kin = 0.0;
-    int n = 0;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      if (t[i] < 125.0 || t[i] > 159.0) continue;
-      if (t0 < 0) t0 = t[i];
-      else unwrapped += std::remainder(psi[i] - prev, 360.0);
-      prev = psi[i];
-      t1 = t[i];
-      kin += kG * std::tan(deg2rad(-gam[i])) / V[i];
-      ++n;
-    }
-    EXPECT_NEAR(deg2rad(unwrapped) / (t1 - t0) / (kin / n), 1.0, 0.02);
-    EXPECT_LT(max_abs_dev(c3.h, "gamma", -15.0, 125.0, 159.0), 0.5);
+  const auto t = c3.h.column("t"), psi = c3.h.column("psi"), gam = c3.h.column("gamma"), V = c3.h.column("V");
+  double unwrapped = 0.0, prev = 0.0, t0 = -1.0, t1 = 0.0, kin = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 125.0 || t[i] > 159.0) continue;
+    if (t0 < 0) t0 = t[i];
+    else unwrapped += std::remainder(psi[i] - prev, 360.0);
+    prev = psi[i];
+    t1 = t[i];
+    kin += kG * std::tan(deg2rad(-gam[i])) / V[i];
+    ++n;
   }
+  EXPECT_NEAR(deg2rad(unwrapped) / (t1 - t0) / (kin / n), 1.0, 0.02);
+  EXPECT_LT(max_abs_dev(c3.h, "gamma", -15.0, 125.0, 159.0), 0.5);
+}
+
+TEST(AutopilotPaperLaw, SpiralsAndHoverClimb) {
+  const CaseRun& c4 = run_case("tiltrotor_case4_spirals.yaml");
+  EXPECT_TRUE(c4.stop_reason.empty()) << c4.stop_reason;
+  EXPECT_LT(max_abs_dev(c4.h, "gamma", -10.0, 25.0, 99.0), 0.5);
   // Case 5: hover within 0.5 m of the initial point, then 90 m climbed within 3 m.
   const CaseRun& c5 = run_case("tiltrotor_case5_hover_climb.yaml");
   EXPECT_TRUE(c5.stop_reason.empty()) << c5.stop_reason;
-  {
-    const auto t = c5.h.column("t"), x = c5.h.column("x_g"), z = c5.h.column("z_g");
-    double e = 0.0;
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] <= 30.0) e = std::max(e, std::hypot(x[i], z[i]));
-    EXPECT_LT(e, 0.5);
-    EXPECT_NEAR(value_at(c5.h, "y_g", 65.0) - 30.0, 90.0, 3.0);
-  }
+  const auto t = c5.h.column("t"), x = c5.h.column("x_g"), z = c5.h.column("z_g");
+  double e = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] <= 30.0) e = std::max(e, std::hypot(x[i], z[i]));
+  EXPECT_LT(e, 0.5);
+  EXPECT_NEAR(value_at(c5.h, "y_g", 65.0) - 30.0, 90.0, 3.0);
 }
 
 // Step convergence of the scenarios' integration policy (RK4 5 ms = 2 steps per 10 ms controller
