@@ -1,4 +1,5 @@
 #include "fdyn/control/block_diagram.hpp"
+#include "fdyn/control/block_diagram_detail.hpp"
 #include "fdyn/io/table_reader.hpp"
 
 #include <algorithm>
@@ -9,22 +10,15 @@
 #include <sstream>
 
 namespace fdyn {
+using detail::closest;
+using detail::lookup_table_node;
+using detail::read_function_op;
 
 using Kind = BlockDiagram::Kind;
 
 // ---- loader ----------------------------------------------------------------------------------
 
 namespace {
-std::string closest(const std::string& s, const std::vector<std::string>& names) {
-  std::string best;
-  std::size_t bd = 1000;
-  for (const auto& n : names) {
-    const auto d = edit_distance(s, n);
-    if (d < bd) bd = d, best = n;
-  }
-  if (!best.empty() && bd <= std::max<std::size_t>(2, s.size() / 3)) return " (did you mean '" + best + "'?)";
-  return "";
-}
 
 //! A value with an optional display unit: parsed in the dimension that owns `unit` and
 //! returned in that unit (so "220 km/h" with unit m/s gives 61.1).
@@ -422,7 +416,7 @@ class BlockDiagramBuilder {
         break;
       case Kind::lookup1d: {
         b.in = {ref(bn["input"])};
-        const auto [t, u] = table_node(bn, 2);
+        const auto [t, u] = lookup_table_node(bn, 2);
         const Table1D si = read_table1d(t, u[0].dim, u[1].dim);
         std::vector<double> x, y;
         for (double xi : si.x()) x.push_back(xi / u[0].factor), y.push_back(si(xi) / u[1].factor);
@@ -431,7 +425,7 @@ class BlockDiagramBuilder {
       }
       case Kind::lookup2d: {
         inputs(bn, b, 2);
-        const auto [t, u] = table_node(bn, 3);
+        const auto [t, u] = lookup_table_node(bn, 3);
         const Table2D si = read_table2d(t, u[0].dim, u[1].dim, u[2].dim);
         std::vector<double> x, y, v;
         for (double xi : si.x()) x.push_back(xi / u[0].factor);
@@ -470,48 +464,6 @@ class BlockDiagramBuilder {
     }
   }
 
-  struct TableUnit {
-    Dim dim = Dim::none;
-    double factor = 1.0;  //!< SI per signal unit
-  };
-  //! The table node of a lookup block: `table:` inline, or `table_from: {file, path}` (a table in
-  //! another YAML file, e.g. a controller's generated trim tables; path: keys joined by '.').
-  //! `units: [x, (y,) value]` are the signals' units: the table may then give its numbers in any
-  //! unit of the same dimension ("0 deg", "220 km/h"); without, its numbers are plain.
-  std::pair<ConfigNode, std::vector<TableUnit>> table_node(const ConfigNode& bn, std::size_t n) {
-    std::vector<TableUnit> u(n);
-    if (auto us = bn.get("units")) {
-      const auto items = us->items(n, n);
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::string name = items[i].string();
-        bool found = false;
-        for (Dim d : {Dim::angle, Dim::angular_rate, Dim::velocity, Dim::length, Dim::time, Dim::acceleration, Dim::force,
-                      Dim::moment, Dim::power, Dim::rotor_speed, Dim::frequency, Dim::mass}) {
-          if (auto f = unit_factor(d, name)) {
-            u[i] = {d, *f};
-            found = true;
-            break;
-          }
-        }
-        if (!found && name != "1" && name != "-") items[i].fail("a unit such as deg, m/s, km/h, m, N, kW ('1' for none)");
-      }
-    }
-    if (bn.has("table") == bn.has("table_from")) bn.fail("exactly one of 'table' or 'table_from: {file, path}'");
-    if (auto t = bn.get("table")) return {*t, u};
-    const ConfigNode f = bn["table_from"];
-    f.expect_keys({"file", "path"});
-    const std::filesystem::path file = bn.file().parent_path() / f["file"].string();
-    if (!std::filesystem::exists(file)) f["file"].fail("an existing file (no '" + file.string() + "')");
-    ConfigNode node = ConfigNode::load_file(file);
-    std::string path = f["path"].string(), key;
-    std::istringstream ks(path);
-    while (std::getline(ks, key, '.')) {
-      if (!node.is_map() || !node.has(key)) f["path"].fail("a path of keys in " + file.string() + " (no '" + key + "' in '" + path + "')");
-      node = node[key];
-    }
-    return {node, u};
-  }
-
   static double angle_unit(const ConfigNode& bn) {
     if (auto a = bn.get("angles")) return a->choice({"deg", "rad"}) == "deg" ? kPi / 180.0 : 1.0;
     return kPi / 180.0;
@@ -519,20 +471,8 @@ class BlockDiagramBuilder {
 
   void read_function(const ConfigNode& bn, BlockDiagram::Block& b) {
     using Op = BlockDiagram::Op;
-    static const std::vector<std::pair<std::string, Op>> ops = {
-        {"sin", Op::sin},   {"cos", Op::cos},     {"tan", Op::tan},       {"asin", Op::asin}, {"acos", Op::acos},
-        {"atan", Op::atan}, {"atan2", Op::atan2}, {"abs", Op::abs},       {"sqrt", Op::sqrt}, {"exp", Op::exp},
-        {"log", Op::log},   {"sign", Op::sign},   {"wrap", Op::wrap},     {"hypot", Op::hypot}, {"min", Op::min},
-        {"max", Op::max},   {"divide", Op::divide}, {"pow", Op::pow}};
+    b.op = read_function_op(bn["op"]);
     const std::string name = bn["op"].string();
-    auto it = std::find_if(ops.begin(), ops.end(), [&](const auto& p) { return p.first == name; });
-    if (it == ops.end()) {
-      std::vector<std::string> names;
-      std::string list;
-      for (const auto& p : ops) names.push_back(p.first), list += (list.empty() ? "" : ", ") + p.first;
-      bn["op"].fail("a function (" + list + "); unknown function '" + name + "'" + closest(name, names));
-    }
-    b.op = it->second;
     const bool binary = b.op == Op::atan2 || b.op == Op::hypot || b.op == Op::min || b.op == Op::max ||
                         b.op == Op::divide || b.op == Op::pow;
     if (binary) {
