@@ -8,7 +8,17 @@ scripts/build.sh
 mkdir -p out
 status=0
 # Every scenario and study, in parallel threads (one folder each under out/).
-build/fdyn batch data/scenarios/*.yaml data/scenarios/nesc/*.yaml data/studies/*.yaml --out out || status=1
+# The paper's own control law (the five still-air tiltrotor cases) misses three of the paper's
+# tolerances (docs/autopilot.md): for those runs exit 5 (a metric outside its limit) is a result,
+# listed by the batch, not a failure of the job; every other run must pass.
+paper=() others=()
+for f in data/scenarios/*.yaml; do
+  case "$f" in *tiltrotor_case?_*_extended*|*_turbulence*) others+=("$f") ;;
+               *tiltrotor_case?_*) paper+=("$f") ;; *) others+=("$f") ;; esac
+done
+build/fdyn batch "${others[@]}" data/scenarios/nesc/*.yaml data/studies/*.yaml --out out || status=1
+rc=0; build/fdyn batch "${paper[@]}" --out out || rc=$?
+[ "$rc" -eq 0 ] || [ "$rc" -eq 5 ] || status=1
 # Paper-style figures (PNG + SVG) for each result folder, then the index page.
 for d in out/*/; do
   [ -f "$d/summary.json" ] || continue

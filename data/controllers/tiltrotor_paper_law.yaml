@@ -34,6 +34,7 @@
 #   heading_hold (1: hold the heading of that instant), lat_mode (0 heading, 1 bank, 2 route,
 #   3 hover position hold, 4 low-speed forward velocity), v_fwd [m/s] (lat_mode 4),
 #   route_on (1: start the route of block `nav`; its waypoints are the scenario's, see below).
+# V_cmd and H_cmd default to 0: a scenario sets them (every shipped case does).
 type: block_diagram
 name: tiltrotor_paper_law
 rate: 100 Hz                      # [design] = extended law; 2 RK4 steps of 5 ms per sample
