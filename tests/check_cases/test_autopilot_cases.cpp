@@ -305,15 +305,20 @@ TEST(AutopilotCases, FdynRunFliesCase5WithExitCode0) {
 
 // The paper's law, the default of the five cases: each completes, its figures are those of the
 // generated table (run_case checks them), and the checks below are independent of its diagnostics.
-TEST(AutopilotPaperLaw, ConversionCasesComplete) {
-  for (const char* f : {"tiltrotor_case1_conversion.yaml", "tiltrotor_case2_box.yaml"}) {
-    const CaseRun& c = run_case(f);
-    EXPECT_TRUE(c.stop_reason.empty()) << f << ": " << c.stop_reason;
-    // converted both ways: airplane mode reached, helicopter mode again at the end
-    const auto d = c.h.column("delta_nacelle");
-    EXPECT_LT(*std::min_element(d.begin(), d.end()), 0.5) << f;
-    EXPECT_GT(d.back(), 89.5) << f;
-  }
+//! A conversion case of the paper's law completes and converts both ways: airplane mode reached,
+//! helicopter mode again at the end.
+void expect_converts_both_ways(const char* f) {
+  const CaseRun& c = run_case(f);
+  EXPECT_TRUE(c.stop_reason.empty()) << f << ": " << c.stop_reason;
+  const auto d = c.h.column("delta_nacelle");
+  EXPECT_LT(*std::min_element(d.begin(), d.end()), 0.5) << f;
+  EXPECT_GT(d.back(), 89.5) << f;
+}
+
+TEST(AutopilotPaperLaw, Case1ConvertsBothWays) { expect_converts_both_ways("tiltrotor_case1_conversion.yaml"); }
+TEST(AutopilotPaperLaw, Case2FliesTheBoxAndConverts) {
+  expect_converts_both_ways("tiltrotor_case2_box.yaml");
+  EXPECT_GE(run_case("tiltrotor_case2_box.yaml").metrics["legs_flown"]["value"].get<double>(), 3.0);
 }
 
 TEST(AutopilotPaperLaw, TurnsAtTheKinematicTurnRate) {
