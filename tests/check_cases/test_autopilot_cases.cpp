@@ -16,7 +16,7 @@
 //! mean power over the segment within 10 % of the power of trim_tiltrotor at the commanded speed,
 //! nacelle angle, bank and climb rate (revolution-average rotors, the trim's form; `fdyn trim`
 //! solves the same); case 5's peak power within 15 % of its steady-climb power.
-//! Runtime (one core, individual-blade rotors): about 35 s for all five.
+//! Runtime (individual-blade rotors, ctest -j2 on a loaded 2-core machine): about 20 s per law.
 #include "fdyn/build_info.hpp"
 #include "fdyn/test_paths.hpp"
 #include <gtest/gtest.h>
