@@ -1,4 +1,6 @@
 # Automatic control system of the paper-000 tiltrotor (src/fdyn/models/tiltrotor/tiltrotor_autopilot.*).
+# The EXTENDED law (docs/paper000-departures.md lists its extensions and what each buys); the
+# paper's law as written is data/controllers/tiltrotor_paper_law.yaml, which reads the trim tables below.
 # Laws: paper 000 eqs. 33-40; sensors eq. 42; actuators eq. 41. Gains are NOT in the paper: they
 # were designed with build/bench/autopilot_design (loop-at-a-time gain/phase margins of the
 # linearized aircraft + actuators + Pade sensor delay at the design points, README.md),
