@@ -150,7 +150,7 @@ blocks:
   - {name: dpsi_g0, type: sum, inputs: [psi_guid, psi_m], signs: "+-"}
   - {name: dpsi_g, type: function, op: wrap, input: dpsi_g0, period: 360}
   - {name: ga_hdg0, type: gain, input: dpsi_g, k: -1.5}               # 1.5 deg/deg = extended law heading_to_bank
-  - {name: ga_hdg, type: saturation, input: ga_hdg0, min: -20, max: 20}
+  - {name: ga_hdg, type: saturation, input: ga_hdg0, min: -20, max: 20}    # 20 deg = extended law bank_max
   # route: the waypoints are scenario data (a scenario gives them as `commands: {nav: {waypoints:
   # [...], closed: false}}`, see the case-2 scenario); these two only let the file load on its own
   - name: nav
@@ -169,7 +169,7 @@ blocks:
   - {name: dchi0, type: sum, inputs: [nav, chi_g], signs: "+-"}
   - {name: dchi, type: function, op: wrap, input: dchi0, period: 360}
   - {name: ga_rte0, type: gain, input: dchi, k: -1.5}                 # course error -> bank, as heading
-  - {name: ga_rte, type: saturation, input: ga_rte0, min: -20, max: 20}
+  - {name: ga_rte, type: saturation, input: ga_rte0, min: -20, max: 20}    # 20 deg = extended law bank_max
   - {name: bank_ref, type: rate_limiter, input: bank, rate: 5}       # 5 deg/s = extended law bank command rate
   # lateral mode: 0 heading, 1 bank, 2 route, >= 3 velocity
   - {name: ga_01, type: switch, inputs: [bank_ref, ga_hdg], control: lat_mode, threshold: 0.5}
@@ -281,7 +281,7 @@ blocks:
   - {name: chi_prev, type: delay, input: chi_r}
   - {name: dchi_r0, type: sum, inputs: [chi_r, chi_prev], signs: "+-"}
   - {name: dchi_r, type: function, op: wrap, input: dchi_r0, period: 360}
-  - {name: chi_rate0, type: gain, input: dchi_r, k: 100}
+  - {name: chi_rate0, type: gain, input: dchi_r, k: 100}                  # 1/T [1/s]
   - {name: chi_rate, type: transfer_function, input: chi_rate0, num: [1], den: [1, 1]}   # 1 s low-pass
   - {name: turn_rate, type: function, op: abs, input: chi_rate, unit: deg/s}
   - {name: tan_g_raw, type: function, op: tan, input: gamma, angles: deg}
@@ -291,10 +291,10 @@ blocks:
   - {name: turn_rate_kin, type: function, op: abs, input: turn_kin0, unit: deg/s}
   - {name: abs_gamma, type: function, op: abs, input: gamma}
   - {name: rate_ratio0, type: function, op: divide, inputs: [turn_rate, turn_rate_kin]}      # used only with |gamma| >= 2 deg
-  - {name: turn_rate_ratio, type: switch, inputs: [rate_ratio0, one], control: abs_gamma, threshold: 2, unit: "-"}
+  - {name: turn_rate_ratio, type: switch, inputs: [rate_ratio0, one], control: abs_gamma, threshold: 2, unit: "-"}   # 1 below 2 deg of bank (= extended law)
   - {name: vg_r0, type: function, op: hypot, inputs: [vn_r0, ve_r0]}
-  - {name: vg_r, type: gain, input: vg_r0, k: 100}
-  - {name: turn_rate_rad, type: gain, input: turn_rate, k: 0.0174533}
+  - {name: vg_r, type: gain, input: vg_r0, k: 100}                        # 1/T: ground speed [m/s]
+  - {name: turn_rate_rad, type: gain, input: turn_rate, k: 0.017453292519943295}   # pi/180: rad/s
   - {name: turn_radius0, type: function, op: divide, inputs: [vg_r, turn_rate_rad]}
   - {name: turn_radius, type: switch, inputs: [turn_radius0, zero], control: turn_rate, threshold: 0.0057, unit: m}   # 0 below 1e-4 rad/s
   - {name: Vsq_raw, type: product, inputs: [V, V]}
