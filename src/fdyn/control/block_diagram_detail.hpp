@@ -1,5 +1,5 @@
 #pragma once
-//! Loader helpers of the block-diagram controller (block_diagram.cpp, block_diagram_tables.cpp);
+//! Loader functions of the block-diagram controller (block_diagram.cpp, block_diagram_tables.cpp);
 //! not part of the public interface.
 #include <string>
 #include <utility>

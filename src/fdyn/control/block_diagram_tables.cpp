@@ -1,4 +1,4 @@
-//! Loader helpers of the block-diagram controller: lookup tables (inline or from another file, in
+//! Loader functions of the block-diagram controller: lookup tables (inline or from another file, in
 //! the signals' units), function names, did-you-mean hints.
 #include <algorithm>
 #include <filesystem>
