@@ -7,6 +7,7 @@
 
 #include "fdyn/io/errors.hpp"
 #include "fdyn/output/geodesy.hpp"
+#include "fdyn/output/number_format.hpp"
 
 namespace fdyn {
 
@@ -52,16 +53,25 @@ void write_acmi(std::ostream& os, const std::vector<AcmiObject>& objects, const 
   double current = NAN;
   for (const auto& [t, line] : frames) {
     if (!(t == current)) {
-      std::snprintf(buf, sizeof buf, "#%.3f\n", t);
-      os << buf;
+      std::string head = "#";
+      append_fixed(head, t, 3);
+      head += '\n';
+      os << head;
       current = t;
     }
     const TrackSample& s = line.s;
     // object ids are hexadecimal; 1..n are free (0 is the global object)
-    std::snprintf(buf, sizeof buf, "%zx,T=%.*f|%.*f|%.2f|%.2f|%.2f|%.2f", line.object + 1, kLonLatDecimals,
-                  s.p.longitude_deg - opt.origin.longitude_deg, kLonLatDecimals,
-                  s.p.latitude_deg - opt.origin.latitude_deg, s.p.altitude_m, s.roll_deg, s.pitch_deg, s.heading_deg);
-    os << buf;
+    // (formatted exactly as "%zx,T=%.7f|%.7f|%.2f|%.2f|%.2f|%.2f")
+    std::snprintf(buf, sizeof buf, "%zx,T=", line.object + 1);
+    std::string text = buf;
+    append_fixed(text, s.p.longitude_deg - opt.origin.longitude_deg, kLonLatDecimals);
+    text += '|';
+    append_fixed(text, s.p.latitude_deg - opt.origin.latitude_deg, kLonLatDecimals);
+    for (const double v : {s.p.altitude_m, s.roll_deg, s.pitch_deg, s.heading_deg}) {
+      text += '|';
+      append_fixed(text, v, 2);
+    }
+    os << text;
     if (!introduced[line.object]) {
       const AcmiObject& o = objects[line.object];
       os << ",Type=" << escape(o.type) << ",Name=" << escape(o.name) << ",Color=" << escape(o.color);

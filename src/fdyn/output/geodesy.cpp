@@ -56,7 +56,7 @@ std::vector<TrackSample> geo_track(const History& h, const GeoOrigin& origin) {
   return out;
 }
 
-std::string iso_time_plus(const std::string& base, double offset_s) {
+IsoTimeBase::IsoTimeBase(const std::string& base) {
   std::tm tm{};
   int Y = 0, M = 0, D = 0, h = 0, m = 0, s = 0;
   char z = 0;
@@ -69,20 +69,41 @@ std::string iso_time_plus(const std::string& base, double offset_s) {
   tm.tm_hour = h;
   tm.tm_min = m;
   tm.tm_sec = s;
-  const std::time_t t0 = timegm(&tm);
+  t0_ = static_cast<long long>(timegm(&tm));
+}
+
+std::string IsoTimeBase::plus(double offset_s) const {
   const double whole = std::floor(offset_s);
   long ms = std::lround((offset_s - whole) * 1000.0);
-  std::time_t t = t0 + static_cast<std::time_t>(whole);
+  std::time_t t = static_cast<std::time_t>(t0_) + static_cast<std::time_t>(whole);
   if (ms >= 1000) {
     ms -= 1000;
     ++t;
   }
   std::tm out{};
   gmtime_r(&t, &out);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ", out.tm_year + 1900, out.tm_mon + 1, out.tm_mday,
-                out.tm_hour, out.tm_min, out.tm_sec, ms);
-  return buf;
+  // "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ", written digit by digit (years 0..9999).
+  const int year = out.tm_year + 1900;
+  if (year < 0 || year > 9999) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%03ldZ", year, out.tm_mon + 1, out.tm_mday,
+                  out.tm_hour, out.tm_min, out.tm_sec, ms);
+    return buf;
+  }
+  char b[] = "0000-00-00T00:00:00.000Z";
+  auto put = [&b](int at, long v, int n) {
+    for (int i = n - 1; i >= 0; --i, v /= 10) b[at + i] = static_cast<char>('0' + v % 10);
+  };
+  put(0, year, 4);
+  put(5, out.tm_mon + 1, 2);
+  put(8, out.tm_mday, 2);
+  put(11, out.tm_hour, 2);
+  put(14, out.tm_min, 2);
+  put(17, out.tm_sec, 2);
+  put(20, ms, 3);
+  return std::string(b, 24);
 }
+
+std::string iso_time_plus(const std::string& base, double offset_s) { return IsoTimeBase(base).plus(offset_s); }
 
 }  // namespace fdyn

@@ -49,4 +49,14 @@ double heading_from_psi_deg(double psi_deg);
 //! `offset_s`. Throws InputError for a malformed base.
 std::string iso_time_plus(const std::string& base, double offset_s);
 
+//! The same for many offsets from one base (parsed once, in the constructor).
+class IsoTimeBase {
+ public:
+  explicit IsoTimeBase(const std::string& base);
+  std::string plus(double offset_s) const;
+
+ private:
+  long long t0_ = 0;  //!< [s] since 1970-01-01T00:00:00Z
+};
+
 }  // namespace fdyn

@@ -5,17 +5,17 @@
 
 #include "fdyn/output/geodesy.hpp"
 #include "fdyn/output/markup.hpp"
+#include "fdyn/output/number_format.hpp"
 
 namespace fdyn {
 
 
 void write_kml(std::ostream& os, const std::vector<KmlTrack>& tracks, const KmlOptions& opt) {
-  iso_time_plus(opt.reference_time, 0.0);  // validates the format
+  const IsoTimeBase when(opt.reference_time);  // validates the format
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         "<kml xmlns=\"http://www.opengis.net/kml/2.2\" xmlns:gx=\"http://www.google.com/kml/ext/2.2\">\n"
         "<Document>\n<name>"
      << xml_escape(opt.title) << "</name>\n";
-  char buf[128];
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     const KmlTrack& k = tracks[i];
     if (!k.history) throw std::invalid_argument("write_kml: track without history");
@@ -26,19 +26,34 @@ void write_kml(std::ostream& os, const std::vector<KmlTrack>& tracks, const KmlO
     os << "<Style id=\"g" << i << "\"><LineStyle><color>80808080</color><width>2</width></LineStyle></Style>\n";
     os << "<Placemark>\n<name>" << xml_escape(k.name) << "</name>\n<styleUrl>#s" << i << "</styleUrl>\n";
     os << "<gx:Track>\n<altitudeMode>absolute</altitudeMode>\n";
-    for (const auto& s : samples) os << "<when>" << iso_time_plus(opt.reference_time, s.t) << "</when>\n";
+    std::string text;
     for (const auto& s : samples) {
-      std::snprintf(buf, sizeof buf, "<gx:coord>%.8f %.8f %.2f</gx:coord>\n", s.p.longitude_deg, s.p.latitude_deg,
-                    s.p.altitude_m);
-      os << buf;
+      text = "<when>";
+      text += when.plus(s.t);
+      text += "</when>\n";
+      os << text;
+    }
+    for (const auto& s : samples) {  // (exactly "<gx:coord>%.8f %.8f %.2f</gx:coord>\n")
+      text = "<gx:coord>";
+      append_fixed(text, s.p.longitude_deg, 8);
+      text += ' ';
+      append_fixed(text, s.p.latitude_deg, 8);
+      text += ' ';
+      append_fixed(text, s.p.altitude_m, 2);
+      text += "</gx:coord>\n";
+      os << text;
     }
     os << "</gx:Track>\n</Placemark>\n";
     os << "<Placemark>\n<name>" << xml_escape(k.name) << " (ground track)</name>\n<styleUrl>#g" << i
        << "</styleUrl>\n<LineString>\n<tessellate>1</tessellate>\n<altitudeMode>clampToGround</altitudeMode>\n"
           "<coordinates>\n";
-    for (const auto& s : samples) {
-      std::snprintf(buf, sizeof buf, "%.8f,%.8f,0\n", s.p.longitude_deg, s.p.latitude_deg);
-      os << buf;
+    for (const auto& s : samples) {  // (exactly "%.8f,%.8f,0\n")
+      text.clear();
+      append_fixed(text, s.p.longitude_deg, 8);
+      text += ',';
+      append_fixed(text, s.p.latitude_deg, 8);
+      text += ",0\n";
+      os << text;
     }
     os << "</coordinates>\n</LineString>\n</Placemark>\n";
   }

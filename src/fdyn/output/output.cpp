@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "fdyn/io/errors.hpp"
+#include "fdyn/output/number_format.hpp"
 
 namespace fdyn {
 
@@ -282,19 +283,24 @@ void write_file_atomic(const fs::path& path, const std::string& text) {
 }
 
 void write_history_csv(std::ostream& os, const History& h) {
-  for (std::size_t c = 0; c < h.cols(); ++c) os << (c ? "," : "") << h.columns[c].column();
-  os << "\n";
-  char buf[32];
+  std::string text;
+  for (std::size_t c = 0; c < h.cols(); ++c) (text += c ? "," : "") += h.columns[c].column();
+  text += '\n';
+  // Rows formatted into one buffer, written in blocks of about 64 kB (no stream call per number).
+  text.reserve(1 << 17);
   for (std::size_t r = 0; r < h.rows(); ++r) {
     for (std::size_t c = 0; c < h.cols(); ++c) {
       const double v = h.at(r, c) == 0.0 ? 0.0 : h.at(r, c);  // no "-0" in files
-      // std::to_chars with a precision formats exactly as printf's "%.10g" (C locale), several times faster.
-      const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-      if (c) os << ',';
-      os.write(buf, res.ptr - buf);
+      if (c) text += ',';
+      append_general(text, v, 10);  // exactly printf's "%.10g" (C locale)
     }
-    os << "\n";
+    text += '\n';
+    if (text.size() >= (1 << 16)) {
+      os.write(text.data(), static_cast<std::streamsize>(text.size()));
+      text.clear();
+    }
   }
+  os.write(text.data(), static_cast<std::streamsize>(text.size()));
 }
 
 History read_history_csv(const fs::path& file) {

@@ -1,5 +1,6 @@
 #include "fdyn/build_info.hpp"
 #include "fdyn/output/report.hpp"
+#include "fdyn/output/number_format.hpp"
 
 #include <unistd.h>
 
@@ -29,10 +30,7 @@ void append_number(std::string& out, double v) {
     out += "null";
     return;
   }
-  char buf[32];
-  // std::to_chars with a precision formats exactly as printf's "%.7g" (C locale), several times faster.
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 7);
-  out.append(buf, res.ptr);
+  append_general(out, v, 7);  // exactly printf's "%.7g" (C locale)
 }
 
 void append_run(std::string& out, const ReportRun& r, std::size_t max_points) {

@@ -1,0 +1,141 @@
+#include "fdyn/output/number_format.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+
+namespace fdyn {
+
+namespace {
+
+//! 10^0 .. 10^22: every one exactly representable as a double.
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+constexpr int kMaxPow10 = 22;
+//! Relative bound of the scaled value's error (one rounding: 2^-53), with a margin of four.
+constexpr double kScaleTolerance = 0x1p-51;
+
+//! Rounds m >= 0 (< 2^53) to the nearest integer; false when m is within the scaling error of a
+//! half-way point (the exact value's rounding is then not known from m).
+bool round_scaled(double m, std::uint64_t& n) {
+  const double fl = std::floor(m);
+  const double frac = m - fl;  // exact (m < 2^53)
+  if (std::abs(frac - 0.5) <= m * kScaleTolerance) return false;
+  n = static_cast<std::uint64_t>(fl) + (frac > 0.5 ? 1 : 0);
+  return true;
+}
+
+//! Writes the `count` decimal digits of n (zero-padded on the left) to p.
+void put_digits(char* p, std::uint64_t n, int count) {
+  for (int i = count - 1; i >= 0; --i) {
+    p[i] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  }
+}
+
+char* general_fallback(char* buf, double v, int precision) {
+  return std::to_chars(buf, buf + kNumberBufferSize, v, std::chars_format::general, precision).ptr;
+}
+
+}  // namespace
+
+char* format_general(char* buf, double v, int precision) {
+  const int P = precision;
+  if (!std::isfinite(v) || P < 1 || P > 15) return general_fallback(buf, v, P);
+  char* p = buf;
+  if (std::signbit(v)) *p++ = '-';
+  const double a = std::abs(v);
+  if (a == 0.0) {
+    *p++ = '0';
+    return p;
+  }
+  // Decimal exponent e of a: the estimate from the binary exponent is exact or one too low.
+  int e2 = 0;
+  (void)std::frexp(a, &e2);  // a in [2^(e2-1), 2^e2)
+  int e = static_cast<int>(std::floor((e2 - 1) * 0.30102999566398120));
+  double m = 0.0;
+  for (int attempt = 0;; ++attempt) {
+    const int k = P - 1 - e;
+    if (k > kMaxPow10 || k < -kMaxPow10 || attempt > 1) return general_fallback(buf, v, P);
+    m = k >= 0 ? a * kPow10[k] : a / kPow10[-k];  // a * 10^k, one rounding
+    if (m < kPow10[P]) break;
+    ++e;  // (exact test: 10^P is a double and the rounding is monotonic)
+  }
+  std::uint64_t n = 0;
+  if (!round_scaled(m, n)) return general_fallback(buf, v, P);
+  int X = e;  // exponent of the value rounded to P digits
+  if (n >= static_cast<std::uint64_t>(kPow10[P])) {
+    n /= 10;
+    ++X;
+  }
+  char d[16];
+  put_digits(d, n, P);
+  int last = P - 1;  // trailing zeros are dropped (%g without '#')
+  while (last > 0 && d[last] == '0') --last;
+  if (X < -4 || X >= P) {
+    *p++ = d[0];
+    if (last > 0) {
+      *p++ = '.';
+      for (int i = 1; i <= last; ++i) *p++ = d[i];
+    }
+    *p++ = 'e';
+    *p++ = X < 0 ? '-' : '+';
+    const int ax = X < 0 ? -X : X;
+    if (ax >= 100) *p++ = static_cast<char>('0' + ax / 100);
+    *p++ = static_cast<char>('0' + ax / 10 % 10);
+    *p++ = static_cast<char>('0' + ax % 10);
+  } else if (X >= 0) {
+    for (int i = 0; i <= X; ++i) *p++ = d[i];
+    if (last > X) {
+      *p++ = '.';
+      for (int i = X + 1; i <= last; ++i) *p++ = d[i];
+    }
+  } else {
+    *p++ = '0';
+    *p++ = '.';
+    for (int i = 0; i < -X - 1; ++i) *p++ = '0';
+    for (int i = 0; i <= last; ++i) *p++ = d[i];
+  }
+  return p;
+}
+
+char* format_fixed(char* buf, double v, int decimals) {
+  const int D = decimals;
+  const double a = std::abs(v);
+  // Fast path: the scaled value below 2^53 (integers exact); otherwise the exact library form.
+  if (!std::isfinite(v) || D < 0 || D > 15 || !(a * kPow10[D < 0 || D > 15 ? 0 : D] < 0x1p52))
+    return std::to_chars(buf, buf + kNumberBufferSize, v, std::chars_format::fixed, D).ptr;
+  std::uint64_t n = 0;
+  if (!round_scaled(a * kPow10[D], n))
+    return std::to_chars(buf, buf + kNumberBufferSize, v, std::chars_format::fixed, D).ptr;
+  char* p = buf;
+  if (std::signbit(v)) *p++ = '-';
+  const auto scale = static_cast<std::uint64_t>(kPow10[D]);
+  std::uint64_t ip = n / scale;
+  const std::uint64_t fp = n % scale;
+  char tmp[24];
+  int len = 0;
+  do {
+    tmp[len++] = static_cast<char>('0' + ip % 10);
+    ip /= 10;
+  } while (ip);
+  while (len) *p++ = tmp[--len];
+  if (D > 0) {
+    *p++ = '.';
+    put_digits(p, fp, D);
+    p += D;
+  }
+  return p;
+}
+
+void append_general(std::string& out, double v, int precision) {
+  char buf[kNumberBufferSize];
+  out.append(buf, format_general(buf, v, precision));
+}
+
+void append_fixed(std::string& out, double v, int decimals) {
+  char buf[kNumberBufferSize];
+  out.append(buf, format_fixed(buf, v, decimals));
+}
+
+}  // namespace fdyn
