@@ -9,6 +9,7 @@
 #include "fdyn/aero/interference.hpp"
 #include "fdyn/io/table_reader.hpp"
 #include "fdyn/math/small_lu.hpp"
+#include "fdyn/models/tiltrotor/hub_coupling.hpp"
 
 namespace fdyn {
 
@@ -243,9 +244,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   // A_i (B_i y) (exactly: evaluate() is affine in a_s); in body axes about the CG that is
   // T_i A_i B_i y with T_i = [[C_bs, 0], [[r_hub]x C_bs, C_bs]]. Newton-Euler then reads
   // (D - K) y = [F0; M0 - omega x J omega - J-dot omega], D = diag(m I, J), K = sum T_i A_i B_i.
-  using Mat6 = Eigen::Matrix<double, 6, 6>;
-  using Vec6 = Eigen::Matrix<double, 6, 1>;
-  Mat6 TAB[2], AB[2], Bs[2];
+  HubCoupling hc[2];  // AB_i = A_i B_i, TAB_i = T_i A_i B_i from the 3x3 blocks (hub_coupling.hpp)
   Mat6 K = Mat6::Zero();
   auto cross_mat = [](const Vec3& r) {
     Mat3 X;
@@ -254,19 +253,8 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   };
   if (p_.hub_acceleration) {
     for (int i = 0; i < 2; ++i) {
-      const Mat3 C_bs = poses[i].C_bs, C_sb = C_bs.transpose();
-      const Mat3 Rx = cross_mat(poses[i].hub_b);
-      Mat6 B = Mat6::Zero(), T = Mat6::Zero();
-      B.block<3, 3>(0, 3) = C_sb;
-      B.block<3, 3>(3, 0) = C_sb;
-      B.block<3, 3>(3, 3) = -C_sb * Rx;
-      T.block<3, 3>(0, 0) = C_bs;
-      T.block<3, 3>(3, 0) = Rx * C_bs;
-      T.block<3, 3>(3, 3) = C_bs;
-      Bs[i] = B;
-      AB[i] = e.accel_response[i].load * B;
-      TAB[i] = T * AB[i];
-      K += TAB[i];
+      hub_coupling(poses[i].C_bs, cross_mat(poses[i].hub_b), e.accel_response[i].load, hc[i]);
+      K += hc[i].TAB;
     }
   }
   for (int i = 0; i < 2; ++i) loads_to_body(poses[i], e.rotor[i], e.rotor_b[i].force_b, e.rotor_b[i].moment_b);
@@ -286,20 +274,20 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     e.omega_dot_b = y.tail<3>();
     for (int i = 0; i < 2; ++i) {
       const RotorModel& rm = *p_.rotor[i];
-      const Vec6 dl = AB[i] * y;  // change of the shaft-axis hub loads
+      const Vec6 dl = hc[i].AB * y;  // change of the shaft-axis hub loads
       RotorLoads& L = e.rotor[i];
       L.force_s += dl.head<3>();
       L.moment_s += dl.tail<3>();
       L.thrust = L.force_s.y();
       L.h_force = -L.force_s.x();
       L.side_force = rm.params().sense * L.force_s.z();
-      const Vec6 db = TAB[i] * y;
+      const Vec6 db = hc[i].TAB * y;
       e.rotor_b[i].force_b += db.head<3>();
       e.rotor_b[i].moment_b += db.tail<3>();
       e.force_b += db.head<3>();
       e.moment_b += db.tail<3>();
       // The flap accelerations of the same evaluation, and the hub inputs the rotor has now seen.
-      const Vec6 da = Bs[i] * y;
+      const Vec6 da = hub_coupling_input(hc[i], y);
       const Eigen::Matrix<double, kRotorMaxBlades, 1> dbdd = e.accel_response[i].flap * da;
       for (int k = 0; k < rm.n_flap(); ++k) rsdot[i].beta_dot[k] += dbdd(k);
       rin[i].omega_dot_s += da.head<3>();
