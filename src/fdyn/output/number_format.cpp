@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace fdyn {
 
@@ -18,10 +19,10 @@ constexpr double kScaleTolerance = 0x1p-51;
 //! Rounds m >= 0 (< 2^53) to the nearest integer; false when m is within the scaling error of a
 //! half-way point (the exact value's rounding is then not known from m).
 bool round_scaled(double m, std::uint64_t& n) {
-  const double fl = std::floor(m);
-  const double frac = m - fl;  // exact (m < 2^53)
+  const auto whole = static_cast<std::uint64_t>(m);  // floor (m >= 0)
+  const double frac = m - static_cast<double>(whole);  // exact (m < 2^53)
   if (std::abs(frac - 0.5) <= m * kScaleTolerance) return false;
-  n = static_cast<std::uint64_t>(fl) + (frac > 0.5 ? 1 : 0);
+  n = whole + (frac > 0.5 ? 1 : 0);
   return true;
 }
 
@@ -50,9 +51,12 @@ char* format_general(char* buf, double v, int precision) {
     return p;
   }
   // Decimal exponent e of a: the estimate from the binary exponent is exact or one too low.
-  int e2 = 0;
-  (void)std::frexp(a, &e2);  // a in [2^(e2-1), 2^e2)
-  int e = static_cast<int>(std::floor((e2 - 1) * 0.30102999566398120));
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int biased = static_cast<int>(bits >> 52);  // (sign bit clear)
+  if (biased == 0) return general_fallback(buf, v, P);  // subnormal
+  // a in [2^b, 2^(b+1)), b = biased - 1023; floor(b log10 2) from 78913 / 2^18 < log10 2 (one low at most).
+  int e = ((biased - 1023) * 78913) >> 18;
   double m = 0.0;
   for (int attempt = 0;; ++attempt) {
     const int k = P - 1 - e;
