@@ -110,10 +110,17 @@ AeroLoads fuselage_loads(const FuselageParams& p, const AirframeKinematics& k) {
     simd::store(t_my + i, az * Fx - ax * Fz);
     simd::store(t_mz + i, ax * Fy - ay * Fx);
   }
+  // Station order, two sums per vector: (F_y, F_z), (M_x, M_y), M_z (F_x gets only the +0 terms:
+  // it stays +0, as summed one by one).
+  vd f_yz = simd::splat(0.0), m_xy = simd::splat(0.0);
+  double m_z = 0.0;
   for (int i = 0; i < p.stations; ++i) {
-    out.force_b += Vec3(0.0, t_fy[i], t_fz[i]);
-    out.moment_b += Vec3(t_mx[i], t_my[i], t_mz[i]);
+    f_yz = f_yz + vd{t_fy[i], t_fz[i]};
+    m_xy = m_xy + vd{t_mx[i], t_my[i]};
+    m_z += t_mz[i];
   }
+  out.force_b = Vec3(0.0, f_yz[0], f_yz[1]);
+  out.moment_b = Vec3(m_xy[0], m_xy[1], m_z);
   const Vec3 vc = k.point_velocity(p.nose_b);
   const Vec3 Fx(-0.5 * rho * p.cx0 * p.frontal_area * vc.norm() * vc.x(), 0.0, 0.0);
   out.force_b += Fx;
