@@ -242,3 +242,40 @@ TEST(HubAcceleration, TrimIsUnchangedInStraightLevelFlight) {
 
 }  // namespace
 }  // namespace fdyn
+
+namespace fdyn {
+namespace {
+
+// The nacelle-angle terms the vehicle stores for the ends of the nacelle range (helicopter and
+// airplane mode: mass properties, rotor poses, schedules) give the same derivatives, bit for bit,
+// as computing them in the evaluation: the same vehicle with a range wider by 5 deg on both sides
+// (so 0 and 90 deg are inside it, not ends) evaluated at the same state and inputs.
+TEST(TiltrotorNacelleEnds, StoredEndTermsEqualTheDirectEvaluation) {
+  TiltrotorParams p = read_tiltrotor_params(ConfigNode::load_file(test::kTiltrotorFile));
+  TiltrotorParams wide = p;
+  wide.delta_min = p.delta_min - deg2rad(5.0);
+  wide.delta_max = p.delta_max + deg2rad(5.0);
+  const TiltrotorVehicle v(p), w(wide);
+  Environment env;
+  for (const double delta : {p.delta_min, p.delta_max}) {
+    InitialCondition ic;
+    ic.position_g = Vec3(0.0, 100.0, 0.0);
+    ic.velocity_b = Vec3(delta < 0.5 ? 60.0 : 15.0, 0.5, -0.3);
+    ic.extra = {{"delta_nacelle", delta}};
+    Vec x = v.initial_state(ic, env);
+    x(rb::kOmega) = 0.05;
+    x(rb::kOmega + 1) = -0.03;
+    x(rb::kOmega + 2) = 0.02;
+    Vec u = v.default_input();
+    u(tr::kNacelleCmd) = delta;  // nacelles at rest at the end of the range
+    u(tr::kLongCyclic) = deg2rad(1.0);
+    u(tr::kDiffCollective) = deg2rad(0.5);
+    Vec dv(x.size()), dw(x.size());
+    v.derivatives(0.3, x, u, env, dv);
+    w.derivatives(0.3, x, u, env, dw);
+    for (Eigen::Index i = 0; i < x.size(); ++i) EXPECT_EQ(dv(i), dw(i)) << "state " << i << " at delta " << delta;
+  }
+}
+
+}  // namespace
+}  // namespace fdyn

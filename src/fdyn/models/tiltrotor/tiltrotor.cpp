@@ -65,6 +65,20 @@ TiltrotorVehicle::TiltrotorVehicle(TiltrotorParams p) : p_(std::move(p)) {
       {"wing_alpha_eff_max", "deg"}, {"wing_wash_fraction", "-"}, {"wing_lift", "N"}, {"cg_x", "m"},
       {"cg_y", "m"},            {"heli_gain", "-"}};
   outputs_.insert(outputs_.end(), extra.begin(), extra.end());
+  fill_nacelle_end(p_.delta_min, nacelle_end_[0]);
+  fill_nacelle_end(p_.delta_max, nacelle_end_[1]);
+}
+
+void TiltrotorVehicle::fill_nacelle_end(double delta, NacelleEnd& c) const {
+  c.delta = delta;
+  mass_at(delta, c.cg_b, c.J);
+  for (int i = 0; i < 2; ++i) {
+    c.mount[i] = p_.mounting[i];
+    c.mount[i].pivot_b -= c.cg_b;
+    c.pose[i] = mounting_pose(c.mount[i], delta);
+  }
+  c.heli_gain = std::clamp(p_.heli_gain(delta), 0.0, 1.0);
+  c.omega_ref = p_.speed_schedule(delta);
 }
 
 void TiltrotorVehicle::mass_at(double delta, Vec3& cg_b, Mat3& J) const {
@@ -100,9 +114,18 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   e.delta = delta;
   const double dcmd = std::clamp(u(tr::kNacelleCmd), p_.delta_min, p_.delta_max);
   e.delta_dot = std::clamp(p_.delta_gain * (dcmd - delta), -p_.delta_rate, p_.delta_rate);
+  // Nacelles at an end of their range: the angle's own terms from the table made at construction.
+  const NacelleEnd* end = delta == nacelle_end_[1].delta ? &nacelle_end_[1]
+                          : delta == nacelle_end_[0].delta ? &nacelle_end_[0]
+                                                           : nullptr;
   Vec3 cg;
   Mat3 J;
-  mass_at(delta, cg, J);
+  if (end) {
+    cg = end->cg_b;
+    J = end->J;
+  } else {
+    mass_at(delta, cg, J);
+  }
   e.cg_b = cg;
   e.mp.mass = p_.mass;
   e.mp.inertia = J;
@@ -118,7 +141,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
 
   // ---- controls and mixing -----------------------------------------------------------------
   auto cmd = [&](int i) { return std::clamp(u(i), p_.input_range[i][0], p_.input_range[i][1]); };
-  e.heli_gain = std::clamp(p_.heli_gain(delta), 0.0, 1.0);
+  e.heli_gain = end ? end->heli_gain : std::clamp(p_.heli_gain(delta), 0.0, 1.0);
   const double coll = cmd(tr::kCollective), dcoll = e.heli_gain * cmd(tr::kDiffCollective);
   const double lcyc = e.heli_gain * cmd(tr::kLongCyclic), dcyc = e.heli_gain * cmd(tr::kDiffCyclic);
   e.collective[0] = coll - dcoll;
@@ -147,9 +170,9 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   RotorInput rin[2];
   for (int i = 0; i < 2; ++i) {
     const RotorModel& rm = *p_.rotor[i];
-    RotorMounting m = p_.mounting[i];
-    m.pivot_b -= cg;  // the rotor API wants positions from the reference point (the CG)
-    const MountingPose pose = mounting_pose(m, delta);
+    RotorMounting m = end ? end->mount[i] : p_.mounting[i];
+    if (!end) m.pivot_b -= cg;  // the rotor API wants positions from the reference point (the CG)
+    const MountingPose pose = end ? end->pose[i] : mounting_pose(m, delta);
     poses[i] = pose;
     axis_of[i] = pose.C_bs.col(1);
     RotorInput& in = rin[i];
@@ -187,7 +210,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   }
 
   // ---- drive train and governor --------------------------------------------------------------
-  e.omega_ref = p_.speed_schedule(delta);
+  e.omega_ref = end ? end->omega_ref : p_.speed_schedule(delta);
   const double err = e.omega_ref - Omega;
   const double q_cmd = p_.gov_kp * err + p_.gov_ki * x(tr::kGovInt);
   e.power_available = 2.0 * p_.power_per_rotor;

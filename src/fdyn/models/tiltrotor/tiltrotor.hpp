@@ -135,6 +135,19 @@ class TiltrotorVehicle final : public Vehicle {
   std::array<Vec3, 2> nacelle_r0_{};
   std::array<Mat3, 2> nacelle_point0_{};
   Mat3 nacelle_own0_ = Mat3::Zero();
+  //! Everything that depends on the nacelle angle alone, at the two ends of its range (where the
+  //! nacelles rest most of the time: helicopter and airplane mode), computed once by the same
+  //! functions evaluate() calls otherwise (so the results are the same bits).
+  struct NacelleEnd {
+    double delta = 0.0;                    //!< [rad]
+    Vec3 cg_b = Vec3::Zero();              //!< mass_at()
+    Mat3 J = Mat3::Identity();
+    std::array<RotorMounting, 2> mount{};  //!< pivots from the CG
+    std::array<MountingPose, 2> pose{};    //!< mounting_pose()
+    double heli_gain = 0.0, omega_ref = 0.0;
+  };
+  std::array<NacelleEnd, 2> nacelle_end_{};  //!< at delta_min, delta_max
+  void fill_nacelle_end(double delta, NacelleEnd& c) const;
   int n_rotor_ = 0;
   std::vector<Signal> states_, inputs_, outputs_;
 };
