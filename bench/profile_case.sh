@@ -21,7 +21,7 @@ else
   valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" "$fdyn" run -q "$scen" -o "$work/run" >/dev/null 2>&1
   if [[ -n ${KEEP_PROFILE:-} ]]; then mkdir -p "$KEEP_PROFILE" && cp -r "$work/cg.out" "$work/run" "$KEEP_PROFILE/"; fi
 fi
-callgrind_annotate --inclusive=yes "$work/cg.out" >"$work/incl.txt" 2>/dev/null
+callgrind_annotate --inclusive=yes --threshold=100 "$work/cg.out" >"$work/incl.txt" 2>/dev/null
 python3 - "$work/incl.txt" "$work/run/summary.json" "$scen" "$commit" <<'EOF' | tee "${out_file:-/dev/null}"
 import json, re, sys
 incl, summ, scen, commit = sys.argv[1:5]
@@ -48,10 +48,19 @@ parts = [('whole process', total),
          ('    blade elements (blade_loads)', get(r'RotorModel::blade_loads')),
          ('    hub acceleration response', accel_nested or accel_own),
          ('  rotor/body acceleration coupling solve', get(r'fdyn::lu_solve<6>|PartialPivLU<Eigen::Matrix<double, 6, 6, 0, 6, 6> >::compute')),
+         # (hub_coupling, or the dense Eigen 6x6 products before it)
+         ('  rotor/body coupling matrices (6x6 products)', get(r'fdyn::hub_coupling\(|call_assignment<Eigen::Matrix<double, 6, 6, 0, 6, 6>, Eigen::Product<Eigen::Matrix<double, 6, 6, 0, 6, 6>, Eigen::Matrix<double, 6, 6, 0, 6, 6>, 0>')),
          ('  wing and tail strips (surface_loads)', get(r'fdyn::surface_loads\(')),
          ('  fuselage', get(r'fdyn::fuselage_loads\(')),
+         ('  rigid-body derivatives', get(r'fdyn::rigid_body_derivatives\(')),
+         ('  controller (autopilot update)', get(r'fdyn::TiltrotorAutopilot::update\(')),
          ('output files (write_run_files)', get(r'write_run_files')),
+         ('  history.csv', get(r'fdyn::write_history_csv\(')),
+         ('  report.html', get(r'fdyn::write_report\(')),
+         ('  trajectory.acmi, trajectory.kml', get(r'fdyn::write_trajectory_exports\(')),
          ('loading the scenario', get(r'fdyn::load_scenario\(')),
+         ('  reading the YAML files (ConfigNode::load_file)', get(r'fdyn::ConfigNode::load_file\(')),
+         ('  initial trim', get(r'fdyn::TiltrotorTrim::trim\(')),
          ]
 print(f"callgrind instruction profile of `fdyn run {scen.split('/')[-1]}` (commit {commit})")
 print(f"simulated {sim:g} s, {s['steps']} RK4 steps, {nd} derivative evaluations")

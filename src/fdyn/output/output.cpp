@@ -283,24 +283,29 @@ void write_file_atomic(const fs::path& path, const std::string& text) {
 }
 
 void write_history_csv(std::ostream& os, const History& h) {
-  std::string text;
-  for (std::size_t c = 0; c < h.cols(); ++c) (text += c ? "," : "") += h.columns[c].column();
-  text += '\n';
-  // Rows formatted into one buffer, written in blocks of about 64 kB (no stream call per number).
-  text.reserve(1 << 17);
+  std::string head;
+  for (std::size_t c = 0; c < h.cols(); ++c) (head += c ? "," : "") += h.columns[c].column();
+  head += '\n';
+  os.write(head.data(), static_cast<std::streamsize>(head.size()));
+  // Rows formatted straight into one buffer, written in blocks of about 64 kB (no stream or string
+  // call per number).
+  constexpr std::size_t kBlock = 1 << 16;
+  const std::size_t row_max = h.cols() * (kNumberBufferSize + 1) + 1;
+  std::vector<char> buf(kBlock + row_max);
+  char* p = buf.data();
   for (std::size_t r = 0; r < h.rows(); ++r) {
     for (std::size_t c = 0; c < h.cols(); ++c) {
       const double v = h.at(r, c) == 0.0 ? 0.0 : h.at(r, c);  // no "-0" in files
-      if (c) text += ',';
-      append_general(text, v, 10);  // exactly printf's "%.10g" (C locale)
+      if (c) *p++ = ',';
+      p = format_general(p, v, 10);  // exactly printf's "%.10g" (C locale)
     }
-    text += '\n';
-    if (text.size() >= (1 << 16)) {
-      os.write(text.data(), static_cast<std::streamsize>(text.size()));
-      text.clear();
+    *p++ = '\n';
+    if (static_cast<std::size_t>(p - buf.data()) >= kBlock) {
+      os.write(buf.data(), p - buf.data());
+      p = buf.data();
     }
   }
-  os.write(text.data(), static_cast<std::streamsize>(text.size()));
+  os.write(buf.data(), p - buf.data());
 }
 
 History read_history_csv(const fs::path& file) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -23,15 +24,6 @@ constexpr const char* kDataMarker = "__FDYN_REPORT_DATA__";
 constexpr const char* kTemplateName = "report_template.html";
 
 void append_json_string(std::string& out, const std::string& s) { out += nlohmann::json(s).dump(); }
-
-// Compact number: 7 significant digits (the plots need no more; keeps the page small).
-void append_number(std::string& out, double v) {
-  if (!std::isfinite(v)) {
-    out += "null";
-    return;
-  }
-  append_general(out, v, 7);  // exactly printf's "%.7g" (C locale)
-}
 
 void append_run(std::string& out, const ReportRun& r, std::size_t max_points) {
   const History& h = *r.history;
@@ -56,10 +48,23 @@ void append_run(std::string& out, const ReportRun& r, std::size_t max_points) {
   for (std::size_t c = 0; c < h.cols(); ++c) {
     if (c) out += ',';
     out += '[';
+    // The column's numbers, 7 significant digits (the plots need no more; keeps the page small), NaN
+    // and infinities as null, written straight into the page text (room for the longest, then trimmed).
+    const std::size_t at = out.size();
+    out.resize(at + rows.size() * (kNumberBufferSize + 1));
+    char* const start = out.data() + at;
+    char* p = start;
     for (std::size_t k = 0; k < rows.size(); ++k) {
-      if (k) out += ',';
-      append_number(out, h.at(rows[k], c));
+      if (k) *p++ = ',';
+      const double v = h.at(rows[k], c);
+      if (std::isfinite(v)) {
+        p = format_general(p, v, 7);  // exactly printf's "%.7g" (C locale)
+      } else {
+        std::memcpy(p, "null", 4);
+        p += 4;
+      }
     }
+    out.resize(at + static_cast<std::size_t>(p - start));
     out += ']';
   }
   out += "],\"rows\":" + std::to_string(n) + ",\"stride\":" + std::to_string(stride) + "}";
