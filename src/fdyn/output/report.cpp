@@ -147,14 +147,15 @@ std::string report_data_json(const std::vector<ReportRun>& runs, const nlohmann:
   out += '}';
   // Inside <script type="application/json"> the text must not contain "</script" or "<!--":
   // '<' occurs only inside JSON strings here, where \u003c is the same character.
+  if (out.find('<') == std::string::npos) return out;
   std::string safe;
-  safe.reserve(out.size());
-  for (char c : out) {
-    if (c == '<')
-      safe += "\\u003c";
-    else
-      safe += c;
+  safe.reserve(out.size() + 64);
+  std::size_t from = 0;
+  for (std::size_t lt = out.find('<'); lt != std::string::npos; from = lt + 1, lt = out.find('<', from)) {
+    safe.append(out, from, lt - from);
+    safe += "\\u003c";
   }
+  safe.append(out, from, std::string::npos);
   return safe;
 }
 
