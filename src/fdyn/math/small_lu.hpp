@@ -9,6 +9,7 @@
 #include <cmath>
 #include <utility>
 
+#include "fdyn/math/simd.hpp"
 #include "fdyn/math/types.hpp"
 
 namespace fdyn {
@@ -45,10 +46,15 @@ Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const
       const double piv = a[k][k];
       for (int r = k + 1; r < N; ++r) a[r][k] /= piv;
     }
+    // Rank-1 update, two columns per vector (each element gets the same one operation in any order).
 #pragma GCC unroll 8
-    for (int c = k + 1; c < N; ++c)
-#pragma GCC unroll 8
-      for (int r = k + 1; r < N; ++r) a[r][c] -= a[k][c] * a[r][k];
+    for (int r = k + 1; r < N; ++r) {
+      const simd::vd l = simd::splat(a[r][k]);
+      int c = k + 1;
+#pragma GCC unroll 4
+      for (; c + 1 < N; c += 2) simd::store(&a[r][c], simd::load(&a[r][c]) - simd::load(&a[k][c]) * l);
+      if (c < N) a[r][c] -= a[k][c] * a[r][k];
+    }
   }
   double x[N];
   for (int i = 0; i < N; ++i) x[i] = b(perm[i]);
