@@ -52,6 +52,9 @@ TEST(NumberFormat, SpecialValues) {
     expect_fixed(v);
     expect_fixed(-v);
   }
+  // Too long for the buffer in fixed notation: the shortest exact form, within the buffer.
+  EXPECT_EQ(ours_fixed(1e300, 8), "1e+300");
+  EXPECT_EQ(ours_fixed(-std::numeric_limits<double>::max(), 15), "-1.7976931348623157e+308");
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(ours_general(inf, 10), printf_general(inf, 10));
   EXPECT_EQ(ours_general(-inf, 10), printf_general(-inf, 10));

@@ -38,6 +38,13 @@ char* general_fallback(char* buf, double v, int precision) {
   return std::to_chars(buf, buf + kNumberBufferSize, v, std::chars_format::general, precision).ptr;
 }
 
+char* fixed_fallback(char* buf, double v, int decimals) {
+  const auto r = std::to_chars(buf, buf + kNumberBufferSize, v, std::chars_format::fixed, decimals);
+  if (r.ec == std::errc()) return r.ptr;
+  // (|v| >= 1e21 with many decimals: does not fit; the shortest exact form instead)
+  return std::to_chars(buf, buf + kNumberBufferSize, v).ptr;
+}
+
 }  // namespace
 
 char* format_general(char* buf, double v, int precision) {
@@ -108,10 +115,9 @@ char* format_fixed(char* buf, double v, int decimals) {
   const double a = std::abs(v);
   // Fast path: the scaled value below 2^53 (integers exact); otherwise the exact library form.
   if (!std::isfinite(v) || D < 0 || D > 15 || !(a * kPow10[D < 0 || D > 15 ? 0 : D] < 0x1p52))
-    return std::to_chars(buf, buf + kNumberBufferSize, v, std::chars_format::fixed, D).ptr;
+    return fixed_fallback(buf, v, D);
   std::uint64_t n = 0;
-  if (!round_scaled(a * kPow10[D], n))
-    return std::to_chars(buf, buf + kNumberBufferSize, v, std::chars_format::fixed, D).ptr;
+  if (!round_scaled(a * kPow10[D], n)) return fixed_fallback(buf, v, D);
   char* p = buf;
   if (std::signbit(v)) *p++ = '-';
   const auto scale = static_cast<std::uint64_t>(kPow10[D]);

@@ -21,8 +21,9 @@ inline constexpr std::size_t kNumberBufferSize = 48;
 //! kNumberBufferSize chars); returns one past the last character (no terminating NUL).
 char* format_general(char* buf, double v, int precision);
 
-//! Writes v as printf("%.<decimals>f") would (decimals 0..15; |v| < 1e21) into buf (at least
-//! kNumberBufferSize chars); returns one past the last character.
+//! Writes v as printf("%.<decimals>f") would (decimals 0..15) into buf (at least
+//! kNumberBufferSize chars); returns one past the last character. (A value too long for the buffer,
+//! |v| >= 1e21 or so, is written in the shortest exact form instead.)
 char* format_fixed(char* buf, double v, int decimals);
 
 //! Appends format_general(v, precision) to out.
