@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "fdyn/io/errors.hpp"
+#include "fdyn/output/number_format.hpp"
 
 namespace fdyn {
 
@@ -282,19 +283,29 @@ void write_file_atomic(const fs::path& path, const std::string& text) {
 }
 
 void write_history_csv(std::ostream& os, const History& h) {
-  for (std::size_t c = 0; c < h.cols(); ++c) os << (c ? "," : "") << h.columns[c].column();
-  os << "\n";
-  char buf[32];
+  std::string head;
+  for (std::size_t c = 0; c < h.cols(); ++c) (head += c ? "," : "") += h.columns[c].column();
+  head += '\n';
+  os.write(head.data(), static_cast<std::streamsize>(head.size()));
+  // Rows formatted straight into one buffer, written in blocks of about 64 kB (no stream or string
+  // call per number).
+  constexpr std::size_t kBlock = 1 << 16;
+  const std::size_t row_max = h.cols() * (kNumberBufferSize + 1) + 1;
+  std::vector<char> buf(kBlock + row_max);
+  char* p = buf.data();
   for (std::size_t r = 0; r < h.rows(); ++r) {
     for (std::size_t c = 0; c < h.cols(); ++c) {
       const double v = h.at(r, c) == 0.0 ? 0.0 : h.at(r, c);  // no "-0" in files
-      // std::to_chars with a precision formats exactly as printf's "%.10g" (C locale), several times faster.
-      const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-      if (c) os << ',';
-      os.write(buf, res.ptr - buf);
+      if (c) *p++ = ',';
+      p = format_general(p, v, 10);  // exactly printf's "%.10g" (C locale)
     }
-    os << "\n";
+    *p++ = '\n';
+    if (static_cast<std::size_t>(p - buf.data()) >= kBlock) {
+      os.write(buf.data(), p - buf.data());
+      p = buf.data();
+    }
   }
+  os.write(buf.data(), p - buf.data());
 }
 
 History read_history_csv(const fs::path& file) {

@@ -1,5 +1,6 @@
 #include "fdyn/build_info.hpp"
 #include "fdyn/output/report.hpp"
+#include "fdyn/output/number_format.hpp"
 
 #include <unistd.h>
 
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -22,18 +24,6 @@ constexpr const char* kDataMarker = "__FDYN_REPORT_DATA__";
 constexpr const char* kTemplateName = "report_template.html";
 
 void append_json_string(std::string& out, const std::string& s) { out += nlohmann::json(s).dump(); }
-
-// Compact number: 7 significant digits (the plots need no more; keeps the page small).
-void append_number(std::string& out, double v) {
-  if (!std::isfinite(v)) {
-    out += "null";
-    return;
-  }
-  char buf[32];
-  // std::to_chars with a precision formats exactly as printf's "%.7g" (C locale), several times faster.
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 7);
-  out.append(buf, res.ptr);
-}
 
 void append_run(std::string& out, const ReportRun& r, std::size_t max_points) {
   const History& h = *r.history;
@@ -58,10 +48,23 @@ void append_run(std::string& out, const ReportRun& r, std::size_t max_points) {
   for (std::size_t c = 0; c < h.cols(); ++c) {
     if (c) out += ',';
     out += '[';
+    // The column's numbers, 7 significant digits (the plots need no more; keeps the page small), NaN
+    // and infinities as null, written straight into the page text (room for the longest, then trimmed).
+    const std::size_t at = out.size();
+    out.resize(at + rows.size() * (kNumberBufferSize + 1));
+    char* const start = out.data() + at;
+    char* p = start;
     for (std::size_t k = 0; k < rows.size(); ++k) {
-      if (k) out += ',';
-      append_number(out, h.at(rows[k], c));
+      if (k) *p++ = ',';
+      const double v = h.at(rows[k], c);
+      if (std::isfinite(v)) {
+        p = format_general(p, v, 7);  // exactly printf's "%.7g" (C locale)
+      } else {
+        std::memcpy(p, "null", 4);
+        p += 4;
+      }
     }
+    out.resize(at + static_cast<std::size_t>(p - start));
     out += ']';
   }
   out += "],\"rows\":" + std::to_string(n) + ",\"stride\":" + std::to_string(stride) + "}";
@@ -144,14 +147,15 @@ std::string report_data_json(const std::vector<ReportRun>& runs, const nlohmann:
   out += '}';
   // Inside <script type="application/json"> the text must not contain "</script" or "<!--":
   // '<' occurs only inside JSON strings here, where \u003c is the same character.
+  if (out.find('<') == std::string::npos) return out;
   std::string safe;
-  safe.reserve(out.size());
-  for (char c : out) {
-    if (c == '<')
-      safe += "\\u003c";
-    else
-      safe += c;
+  safe.reserve(out.size() + 64);
+  std::size_t from = 0;
+  for (std::size_t lt = out.find('<'); lt != std::string::npos; from = lt + 1, lt = out.find('<', from)) {
+    safe.append(out, from, lt - from);
+    safe += "\\u003c";
   }
+  safe.append(out, from, std::string::npos);
   return safe;
 }
 

@@ -9,6 +9,7 @@
 #include "fdyn/aero/interference.hpp"
 #include "fdyn/io/table_reader.hpp"
 #include "fdyn/math/small_lu.hpp"
+#include "fdyn/models/tiltrotor/hub_coupling.hpp"
 
 namespace fdyn {
 
@@ -64,6 +65,20 @@ TiltrotorVehicle::TiltrotorVehicle(TiltrotorParams p) : p_(std::move(p)) {
       {"wing_alpha_eff_max", "deg"}, {"wing_wash_fraction", "-"}, {"wing_lift", "N"}, {"cg_x", "m"},
       {"cg_y", "m"},            {"heli_gain", "-"}};
   outputs_.insert(outputs_.end(), extra.begin(), extra.end());
+  fill_nacelle_end(p_.delta_min, nacelle_end_[0]);
+  fill_nacelle_end(p_.delta_max, nacelle_end_[1]);
+}
+
+void TiltrotorVehicle::fill_nacelle_end(double delta, NacelleEnd& c) const {
+  c.delta = delta;
+  mass_at(delta, c.cg_b, c.J);
+  for (int i = 0; i < 2; ++i) {
+    c.mount[i] = p_.mounting[i];
+    c.mount[i].pivot_b -= c.cg_b;
+    c.pose[i] = mounting_pose(c.mount[i], delta);
+  }
+  c.heli_gain = std::clamp(p_.heli_gain(delta), 0.0, 1.0);
+  c.omega_ref = p_.speed_schedule(delta);
 }
 
 void TiltrotorVehicle::mass_at(double delta, Vec3& cg_b, Mat3& J) const {
@@ -99,9 +114,18 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   e.delta = delta;
   const double dcmd = std::clamp(u(tr::kNacelleCmd), p_.delta_min, p_.delta_max);
   e.delta_dot = std::clamp(p_.delta_gain * (dcmd - delta), -p_.delta_rate, p_.delta_rate);
+  // Nacelles at an end of their range: the angle's own terms from the table made at construction.
+  const NacelleEnd* end = delta == nacelle_end_[1].delta ? &nacelle_end_[1]
+                          : delta == nacelle_end_[0].delta ? &nacelle_end_[0]
+                                                           : nullptr;
   Vec3 cg;
   Mat3 J;
-  mass_at(delta, cg, J);
+  if (end) {
+    cg = end->cg_b;
+    J = end->J;
+  } else {
+    mass_at(delta, cg, J);
+  }
   e.cg_b = cg;
   e.mp.mass = p_.mass;
   e.mp.inertia = J;
@@ -117,7 +141,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
 
   // ---- controls and mixing -----------------------------------------------------------------
   auto cmd = [&](int i) { return std::clamp(u(i), p_.input_range[i][0], p_.input_range[i][1]); };
-  e.heli_gain = std::clamp(p_.heli_gain(delta), 0.0, 1.0);
+  e.heli_gain = end ? end->heli_gain : std::clamp(p_.heli_gain(delta), 0.0, 1.0);
   const double coll = cmd(tr::kCollective), dcoll = e.heli_gain * cmd(tr::kDiffCollective);
   const double lcyc = e.heli_gain * cmd(tr::kLongCyclic), dcyc = e.heli_gain * cmd(tr::kDiffCyclic);
   e.collective[0] = coll - dcoll;
@@ -146,9 +170,9 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   RotorInput rin[2];
   for (int i = 0; i < 2; ++i) {
     const RotorModel& rm = *p_.rotor[i];
-    RotorMounting m = p_.mounting[i];
-    m.pivot_b -= cg;  // the rotor API wants positions from the reference point (the CG)
-    const MountingPose pose = mounting_pose(m, delta);
+    RotorMounting m = end ? end->mount[i] : p_.mounting[i];
+    if (!end) m.pivot_b -= cg;  // the rotor API wants positions from the reference point (the CG)
+    const MountingPose pose = end ? end->pose[i] : mounting_pose(m, delta);
     poses[i] = pose;
     axis_of[i] = pose.C_bs.col(1);
     RotorInput& in = rin[i];
@@ -186,7 +210,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   }
 
   // ---- drive train and governor --------------------------------------------------------------
-  e.omega_ref = p_.speed_schedule(delta);
+  e.omega_ref = end ? end->omega_ref : p_.speed_schedule(delta);
   const double err = e.omega_ref - Omega;
   const double q_cmd = p_.gov_kp * err + p_.gov_ki * x(tr::kGovInt);
   e.power_available = 2.0 * p_.power_per_rotor;
@@ -243,9 +267,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   // A_i (B_i y) (exactly: evaluate() is affine in a_s); in body axes about the CG that is
   // T_i A_i B_i y with T_i = [[C_bs, 0], [[r_hub]x C_bs, C_bs]]. Newton-Euler then reads
   // (D - K) y = [F0; M0 - omega x J omega - J-dot omega], D = diag(m I, J), K = sum T_i A_i B_i.
-  using Mat6 = Eigen::Matrix<double, 6, 6>;
-  using Vec6 = Eigen::Matrix<double, 6, 1>;
-  Mat6 TAB[2], AB[2], Bs[2];
+  HubCoupling hc[2];  // AB_i = A_i B_i, TAB_i = T_i A_i B_i from the 3x3 blocks (hub_coupling.hpp)
   Mat6 K = Mat6::Zero();
   auto cross_mat = [](const Vec3& r) {
     Mat3 X;
@@ -254,19 +276,8 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   };
   if (p_.hub_acceleration) {
     for (int i = 0; i < 2; ++i) {
-      const Mat3 C_bs = poses[i].C_bs, C_sb = C_bs.transpose();
-      const Mat3 Rx = cross_mat(poses[i].hub_b);
-      Mat6 B = Mat6::Zero(), T = Mat6::Zero();
-      B.block<3, 3>(0, 3) = C_sb;
-      B.block<3, 3>(3, 0) = C_sb;
-      B.block<3, 3>(3, 3) = -C_sb * Rx;
-      T.block<3, 3>(0, 0) = C_bs;
-      T.block<3, 3>(3, 0) = Rx * C_bs;
-      T.block<3, 3>(3, 3) = C_bs;
-      Bs[i] = B;
-      AB[i] = e.accel_response[i].load * B;
-      TAB[i] = T * AB[i];
-      K += TAB[i];
+      hub_coupling(poses[i].C_bs, cross_mat(poses[i].hub_b), e.accel_response[i].load, hc[i]);
+      K += hc[i].TAB;
     }
   }
   for (int i = 0; i < 2; ++i) loads_to_body(poses[i], e.rotor[i], e.rotor_b[i].force_b, e.rotor_b[i].moment_b);
@@ -286,20 +297,20 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     e.omega_dot_b = y.tail<3>();
     for (int i = 0; i < 2; ++i) {
       const RotorModel& rm = *p_.rotor[i];
-      const Vec6 dl = AB[i] * y;  // change of the shaft-axis hub loads
+      const Vec6 dl = hc[i].AB * y;  // change of the shaft-axis hub loads
       RotorLoads& L = e.rotor[i];
       L.force_s += dl.head<3>();
       L.moment_s += dl.tail<3>();
       L.thrust = L.force_s.y();
       L.h_force = -L.force_s.x();
       L.side_force = rm.params().sense * L.force_s.z();
-      const Vec6 db = TAB[i] * y;
+      const Vec6 db = hc[i].TAB * y;
       e.rotor_b[i].force_b += db.head<3>();
       e.rotor_b[i].moment_b += db.tail<3>();
       e.force_b += db.head<3>();
       e.moment_b += db.tail<3>();
       // The flap accelerations of the same evaluation, and the hub inputs the rotor has now seen.
-      const Vec6 da = Bs[i] * y;
+      const Vec6 da = hub_coupling_input(hc[i], y);
       const Eigen::Matrix<double, kRotorMaxBlades, 1> dbdd = e.accel_response[i].flap * da;
       for (int k = 0; k < rm.n_flap(); ++k) rsdot[i].beta_dot[k] += dbdd(k);
       rin[i].omega_dot_s += da.head<3>();
