@@ -49,6 +49,15 @@ foreach(layer ${FDYN_LAYERS})
   target_link_libraries(fdyn_${layer} PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(fdyn_${layer} PUBLIC FDYN_VERSION="${PROJECT_VERSION}")
 endforeach()
+# Kernels built a second time for AVX2 (files *_avx2.cpp; chosen at run time by a CPU check, see
+# rotor/blade_kernel.hpp). No -mfma: no fused multiply-add, so their results are bit-identical.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  file(GLOB FDYN_AVX2_SOURCES ${PROJECT_SOURCE_DIR}/src/fdyn/*/*_avx2.cpp)
+  set_source_files_properties(${FDYN_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  foreach(layer ${FDYN_LAYERS})
+    target_compile_definitions(fdyn_${layer} PRIVATE FDYN_HAVE_AVX2_KERNELS)
+  endforeach()
+endif()
 # The models' extra sub-commands register themselves with the command-line parser.
 target_link_libraries(fdyn_models PUBLIC CLI11::CLI11)
 # The DAVE-ML (AIAA S-119) reader (io/daveml.*) parses XML with pugixml.

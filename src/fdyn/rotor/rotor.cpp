@@ -1,5 +1,6 @@
 //! Blade-element rotor: model set-up, blade-element loads, flapping, inflow (see rotor.hpp).
 #include "fdyn/rotor/rotor.hpp"
+#include "fdyn/rotor/rotor_internal.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -168,7 +169,11 @@ void RotorModel::init(bool build_lookup) {
     station_cos_[j] = std::cos(2.0 * kPi * j / o.n_azimuth);
     station_sin_[j] = std::sin(2.0 * kPi * j / o.n_azimuth);
   }
-  if (build_lookup) lookup_.build(*p_.airfoil);
+  if (build_lookup) {
+    lookup_.build(*p_.airfoil);
+    simd_level_ = rotor_detail::best_simd_level();
+    kernel_ = rotor_detail::blade_kernel(simd_level_);
+  }
 }
 
 // Copies keep the airfoil, so the airfoil lookup is copied rather than rebuilt.
@@ -176,6 +181,12 @@ RotorModel RotorModel::with_options(const RotorOptions& o) const {
   RotorModel m = *this;
   m.p_.options = o;
   m.init(false);
+  return m;
+}
+RotorModel RotorModel::with_simd_level(rotor_detail::SimdLevel level) const {
+  RotorModel m = *this;
+  m.simd_level_ = rotor_detail::simd_level_available(level) ? level : rotor_detail::SimdLevel::baseline;
+  m.kernel_ = rotor_detail::blade_kernel(m.simd_level_);
   return m;
 }
 RotorModel RotorModel::with_sense(int sense) const {
@@ -248,171 +259,6 @@ RotorState RotorModel::initial_state(const RotorInput& in) const {
     s.beta[0] = b0;
   }
   return s;
-}
-
-// ---------------------------------------------------------------------------------------------
-//! Plain aggregate without member initializers: the revolution average keeps up to kMaxAzimuth of
-//! them on the stack, and default-initialising those arrays cost a 34 kB memset per evaluation.
-//! Zero it explicitly where it is accumulated (`BladeResult r{}`).
-struct RotorModel::BladeResult {
-  double ft, fn, fb;  //!< [N] aero force along e_t, n, b (summed over elements)
-  double m_flap;                  //!< [N m] aero moment about the flap hinge (flap-up +)
-  double m_lag;                   //!< [N m] sum rho * Ft (lag moment about the hinge, along s*n)
-  double m_rt;                    //!< [N m] sum r * dT (eqs. 23-24 form; dT = Fn)
-  double q_shaft;                 //!< [N m] sum (e + rho cos beta) * (-Ft) (eq. 22 form)
-};
-
-struct RotorModel::InflowField {
-  double l0 = 0.0, lc = 0.0, ls = 0.0;  //!< induced ratio: l0 + lc rbar cos psi + ls rbar sin psi
-  bool bemt = false;
-  double lambda_c = 0.0;                //!< for BEMT
-  double a = 0.0, alpha0 = 0.0;         //!< lift slope, zero-lift angle (BEMT)
-};
-
-void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double beta, double beta_dot,
-                             const InflowField& f, BladeResult& out) const {
-  const double s = p_.sense, e = p_.hinge_offset, W = in.omega, vtip = W * p_.radius;
-  const double cp = tr.cp, sp = tr.sp, cb = tr.cb, sb = tr.sb;
-  const Vec3 er(-cp, 0.0, s * sp), et(sp, 0.0, s * cp);
-  const Vec3 n = -sb * er + cb * Vec3::UnitY();
-  const Vec3 b = cb * er + sb * Vec3::UnitY();
-  const Vec3& V = in.v_air_s;
-  const Vec3& w = in.omega_s;
-  const double w_er = w.dot(er), w_et = w.dot(et), wy = w.y();
-  // Element velocities, linear in rho = r - e (derivation in README.md):
-  const double T0 = V.dot(et) + s * e * wy + W * e;
-  const double T1 = s * cb * wy - s * sb * w_er + W * cb;
-  const double P0 = V.dot(n) - s * e * cb * w_et;
-  const double P1 = -s * w_et + beta_dot;
-  const double R0 = -V.dot(b) + s * e * sb * w_et;
-  const double theta_b = in.collective + in.cyclic_cos * cp + in.cyclic_sin * sp - k_delta3_ * beta;
-  const double rho_air = in.density, inv_a = 1.0 / in.speed_of_sound;
-  const rotor_detail::SectionLookup& tab = lookup_;
-  const bool small = p_.options.small_angle, rdrag = p_.options.radial_drag;
-  const double kind = p_.induced_factor * vtip;
-  const double grad = f.lc * cp + f.ls * sp;  // per unit rbar
-  const Airfoil& af = *p_.airfoil;
-  // BEMT: induced velocity per element first (eq. 17 with local solidity and pitch, Prandtl tip loss
-  // iterated, eq. 16); the other models: l0 + gradient terms, inline.
-  double vi_bemt[kRotorMaxElements];
-  if (f.bemt) {
-    for (int k = 0; k < n_el_; ++k) {
-      const Element& el = el_[k];
-      double th = theta_b + el.twist - f.alpha0, lc = f.lambda_c, sgn = 1.0;
-      if (th < 0.0) { th = -th; lc = -lc; sgn = -1.0; }
-      const double sa = el.sigma_local * f.a;
-      double F = 1.0, lam = 0.0;
-      const int iters = p_.options.tip_loss ? 4 : 1;
-      for (int it = 0; it < iters; ++it) {
-        const double A = sa / (16.0 * F) - 0.5 * lc;
-        lam = std::sqrt(A * A + sa * th * el.rbar / (8.0 * F)) - A;
-        if (p_.options.tip_loss) F = std::max(prandtl_tip_loss(p_.n_blades, el.rbar, std::max(lam, 1e-6) / el.rbar), 1e-4);
-      }
-      vi_bemt[k] = sgn * (lam - lc) * vtip;
-    }
-  }
-  BladeResult r{};
-  // The element loop, specialised on the options (compile-time flags: no branches in the loop).
-  // Two passes: (1) element velocities and angle of attack (independent per element, so the long
-  // sqrt/atan2 dependency chains of several elements overlap), (2) section lookup and load sums.
-  auto loop = [&](auto kBemt, auto kSmall, auto kRadialDrag) {
-    double a_ut[kRotorMaxElements], a_up[kRotorMaxElements], a_u[kRotorMaxElements], a_al[kRotorMaxElements],
-        a_vi[kRotorMaxElements];
-    bool a_small[kRotorMaxElements];
-    if constexpr (!kBemt && !kSmall) {
-      if (tab.all_exact()) {
-        // Vectorised form of the two passes below for the exact-angle theory with the grid lookup:
-        // two elements per SIMD vector (math/simd.hpp), the same operations in the same order, and the
-        // per-element terms summed in element order afterwards, so the sums are bit-identical.
-        using simd::vd;
-        const ElementArrays& A = el_soa_;
-        double t_fn[kPaddedElements], t_ft[kPaddedElements], t_fb[kPaddedElements], t_mf[kPaddedElements],
-            t_ml[kPaddedElements], t_mr[kPaddedElements], t_q[kPaddedElements];
-        const vd zero = simd::splat(0.0);
-        for (int k = 0; k < n_el_; k += simd::kLanes) {
-          const vd rho = simd::load(A.rho + k), rbar = simd::load(A.rbar + k), hcw = simd::load(A.half_c_w + k);
-          const vd vi = (f.l0 + grad * rbar) * kind;
-          const vd UT = T0 + T1 * rho;
-          const vd UP = P0 + P1 * rho + vi * cb;
-          const vd U2 = UT * UT + UP * UP;
-          const simd::vm skip = U2 < 1e-12;  // U = 0: element skipped
-          const vd U = simd::select(skip, zero, simd::sqrt(U2));
-          const vd al = theta_b + simd::load(A.twist + k) - simd::atan2_fast(UP, UT);
-          vd cl, cd;
-          tab.eval_grid(al, cl, cd);
-          const vd q = rho_air * hcw * U;  // times U: 0.5 rho c U^2 dr / U
-          const vd fn = simd::select(skip, zero, q * (cl * UT - cd * UP));
-          const vd ft = simd::select(skip, zero, -q * (cd * UT + cl * UP));
-          simd::store(t_fn + k, fn);
-          simd::store(t_ft + k, ft);
-          if (kRadialDrag) simd::store(t_fb + k, simd::select(skip, zero, rho_air * hcw * cd * U * (R0 - vi * sb)));
-          simd::store(t_mf + k, rho * fn);
-          simd::store(t_ml + k, rho * ft);
-          simd::store(t_mr + k, simd::load(A.r + k) * fn);
-          simd::store(t_q + k, (e + rho * cb) * ft);
-        }
-        for (int k = 0; k < n_el_; ++k) {
-          r.fn += t_fn[k];
-          r.ft += t_ft[k];
-          if (kRadialDrag) r.fb += t_fb[k];
-          r.m_flap += t_mf[k];
-          r.m_lag += t_ml[k];
-          r.m_rt += t_mr[k];
-          r.q_shaft -= t_q[k];
-        }
-        return;
-      }
-    }
-    for (int k = 0; k < n_el_; ++k) {
-      const Element& el = el_[k];
-      const double vi = kBemt ? vi_bemt[k] : (f.l0 + grad * el.rbar) * kind;
-      const double UT = T0 + T1 * el.rho;
-      const double UP = P0 + P1 * el.rho + vi * cb;
-      const double U2 = UT * UT + UP * UP;
-      const bool sm = kSmall && std::abs(UT) > 1e-9 * vtip;  // classical theory, also in reverse flow
-      a_ut[k] = UT;
-      a_up[k] = UP;
-      a_u[k] = U2 < 1e-12 ? 0.0 : std::sqrt(U2);  // U = 0: element skipped
-      a_vi[k] = vi;
-      a_small[k] = sm;
-      a_al[k] = theta_b + el.twist - (sm ? UP / UT : rotor_detail::atan2_fast(UP, UT));
-    }
-    for (int k = 0; k < n_el_; ++k) {
-      const double U = a_u[k];
-      if (U == 0.0) continue;
-      const Element& el = el_[k];
-      const double UT = a_ut[k], UP = a_up[k];
-      double fn, ft, cl, cd;
-      tab.eval(af, a_al[k], U * inv_a, cl, cd);
-      if (kSmall && a_small[k]) {
-        const double phi = UP / UT;
-        const double q = rho_air * el.half_c_w * UT * UT;
-        fn = q * cl;
-        ft = -(q * cl * phi + q * cd);
-      } else {
-        const double q = rho_air * el.half_c_w * U;  // times U: 0.5 rho c U^2 dr / U
-        fn = q * (cl * UT - cd * UP);
-        ft = -q * (cd * UT + cl * UP);
-      }
-      r.fn += fn;
-      r.ft += ft;
-      if (kRadialDrag) r.fb += rho_air * el.half_c_w * cd * U * (R0 - a_vi[k] * sb);
-      r.m_flap += el.rho * fn;
-      r.m_lag += el.rho * ft;
-      r.m_rt += el.r * fn;
-      r.q_shaft -= (e + el.rho * cb) * ft;
-    }
-  };
-  using T = std::true_type;
-  using F = std::false_type;
-  if (f.bemt) {
-    if (small) { if (rdrag) loop(T{}, T{}, T{}); else loop(T{}, T{}, F{}); }
-    else       { if (rdrag) loop(T{}, F{}, T{}); else loop(T{}, F{}, F{}); }
-  } else {
-    if (small) { if (rdrag) loop(F{}, T{}, T{}); else loop(F{}, T{}, F{}); }
-    else       { if (rdrag) loop(F{}, F{}, T{}); else loop(F{}, F{}, F{}); }
-  }
-  out = r;
 }
 
 void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState& xdot, RotorLoads& L,

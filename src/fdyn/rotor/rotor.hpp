@@ -40,6 +40,7 @@
 #include "fdyn/io/config.hpp"
 #include "fdyn/math/table.hpp"
 #include "fdyn/math/types.hpp"
+#include "fdyn/rotor/blade_kernel.hpp"
 #include "fdyn/rotor/section_lookup.hpp"
 
 namespace fdyn {
@@ -184,6 +185,11 @@ class RotorModel {
   //! A copy with other options / sense of rotation (e.g. the second, counter-rotating rotor).
   RotorModel with_options(const RotorOptions& o) const;
   RotorModel with_sense(int sense) const;
+  //! A copy whose element kernel uses the given instruction-set level (tests and benchmarks; a
+  //! level the CPU lacks falls back to the baseline). Results are bit-identical at every level.
+  RotorModel with_simd_level(rotor_detail::SimdLevel level) const;
+  //! The instruction-set level of the element kernel (the widest available unless FDYN_SIMD=baseline).
+  rotor_detail::SimdLevel simd_level() const { return simd_level_; }
 
   const RotorParams& params() const { return p_; }
   const BladeInertia& inertia() const { return inertia_; }
@@ -226,13 +232,11 @@ class RotorModel {
     double twist = 0.0;    //!< [rad] twist(r) - twist(0.7 R)
     double sigma_local = 0.0;  //!< N c(r) / (pi R)
   };
-  //! The element constants again as structure of arrays for the vectorised element loop, padded
-  //! to a whole number of SIMD vectors (padding lanes repeat the last element with zero chord).
-  static constexpr int kPaddedElements = kRotorMaxElements;  // a multiple of the lane count (2)
-  struct ElementArrays {
-    double r[kPaddedElements], rho[kPaddedElements], rbar[kPaddedElements], half_c_w[kPaddedElements],
-        twist[kPaddedElements];
-  };
+  //! The element constants again as structure of arrays for the SIMD element kernel
+  //! (rotor/blade_kernel.hpp), padded to a whole number of vectors.
+  using ElementArrays = rotor_detail::ElementArrays;
+  static constexpr int kPaddedElements = rotor_detail::kPaddedElements;
+  static_assert(kPaddedElements >= kRotorMaxElements);
   struct BladeResult;
   struct InflowField;
   struct BladeTrig {  //!< no member initializers (stack arrays of kMaxAzimuth): set every field
@@ -260,6 +264,8 @@ class RotorModel {
   std::array<double, kRotorMaxBlades> blade_cos_{}, blade_sin_{};  //!< cos/sin(2 pi k / N)
   std::array<double, kMaxAzimuth> station_cos_{}, station_sin_{};  //!< cos/sin(2 pi j / n_azimuth)
   rotor_detail::SectionLookup lookup_;  //!< inlined airfoil lookup (built from p_.airfoil)
+  rotor_detail::SimdLevel simd_level_ = rotor_detail::SimdLevel::baseline;
+  rotor_detail::BladeKernel kernel_ = &rotor_detail::blade_kernel_baseline;  //!< element kernel of simd_level_
 };
 
 //! Solves the Glauert inflow equation (eq. 12) for the induced ratio lambda_i given CT, mu >= 0 and

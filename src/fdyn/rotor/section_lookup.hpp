@@ -10,6 +10,7 @@
 #include "fdyn/math/fast_trig.hpp"
 #include "fdyn/math/simd.hpp"
 #include "fdyn/math/types.hpp"
+#include "fdyn/rotor/blade_kernel.hpp"
 
 namespace fdyn::rotor_detail {
 
@@ -31,7 +32,7 @@ inline double wrap_pi(double a) {
 //! curved polar) and for Mach-dependent airfoils the evaluation falls back to Airfoil::coefficients().
 class SectionLookup {
  public:
-  static constexpr int kCells = 1440;  //!< 360 deg / 0.25 deg
+  static constexpr int kCells = kGridCells;  //!< 360 deg / 0.25 deg (blade_kernel.hpp)
   static constexpr double kStep = 2.0 * kPi / kCells;
 
   void build(const Airfoil& af) {
@@ -83,6 +84,8 @@ class SectionLookup {
       cd[l] = n[1] + t * (n[3] - n[1]);
     }
   }
+  //! The grid nodes, cl and cd interleaved (2 (kCells + 1) values), for the SIMD element kernel.
+  const double* grid_nodes() const { return node_.data(); }
   //! Fraction of the grid cells served from the grid (diagnostics/tests).
   double exact_fraction() const {
     int n = 0;

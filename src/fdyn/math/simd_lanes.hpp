@@ -1,0 +1,169 @@
+#pragma once
+//! Double vectors of N lanes (N = 2, 4, 8) for kernels that are compiled once per instruction set:
+//! the baseline (SSE2 on x86-64) in an ordinary translation unit and a wider one (AVX2) in a
+//! translation unit of its own compiled with the target flag and chosen at run time
+//! (rotor/blade_kernel.hpp). Everything here has internal linkage (an unnamed namespace), so the
+//! copies compiled for different instruction sets never meet in the linker (an inline function of
+//! external linkage compiled with -mavx2 could otherwise replace the baseline copy everywhere).
+//!
+//! Every operation is the IEEE operation of the scalar code lane by lane: no fused multiply-add
+//! (ISO C++ mode and -ffp-contract=off; the wide translation unit is built without -mfma), correctly
+//! rounded sqrt and division, and the integer conversions truncate like static_cast<int>. A kernel
+//! that repeats the scalar operations in the same order is therefore bit-identical to the scalar
+//! code and to the two-lane form of math/simd.hpp (unit tests). Pure functions, no state.
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace fdyn::simd_lanes {
+namespace {
+
+//! V<N>::d: N doubles; V<N>::m: lane masks (all bits set = true), as comparisons return them.
+template <int N>
+struct V;
+template <>
+struct V<2> {
+  using d = double __attribute__((vector_size(16)));
+  using m = std::int64_t __attribute__((vector_size(16)));
+};
+template <>
+struct V<4> {
+  using d = double __attribute__((vector_size(32)));
+  using m = std::int64_t __attribute__((vector_size(32)));
+};
+template <>
+struct V<8> {
+  using d = double __attribute__((vector_size(64)));
+  using m = std::int64_t __attribute__((vector_size(64)));
+};
+
+template <int N>
+inline typename V<N>::d load(const double* p) {
+  typename V<N>::d v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <int N>
+inline void store(double* p, typename V<N>::d v) {
+  std::memcpy(p, &v, sizeof v);
+}
+template <int N>
+inline typename V<N>::d splat(double a) {
+  typename V<N>::d v;
+  for (int l = 0; l < N; ++l) v[l] = a;
+  return v;
+}
+template <int N>
+inline typename V<N>::m as_bits(typename V<N>::d v) {
+  typename V<N>::m m;
+  std::memcpy(&m, &v, sizeof m);
+  return m;
+}
+template <int N>
+inline typename V<N>::d as_double(typename V<N>::m m) {
+  typename V<N>::d v;
+  std::memcpy(&v, &m, sizeof v);
+  return v;
+}
+//! Lane-wise m ? a : b (m from a comparison).
+template <int N>
+inline typename V<N>::d select(typename V<N>::m m, typename V<N>::d a, typename V<N>::d b) {
+  return as_double<N>((m & as_bits<N>(a)) | (~m & as_bits<N>(b)));
+}
+//! |v| (clears the sign bit, exactly std::abs).
+template <int N>
+inline typename V<N>::d abs(typename V<N>::d v) {
+  return as_double<N>(as_bits<N>(v) & static_cast<std::int64_t>(0x7fffffffffffffffLL));
+}
+template <int N>
+inline bool any(typename V<N>::m m) {
+  std::int64_t a = 0;
+  for (int l = 0; l < N; ++l) a |= m[l];
+  return a != 0;
+}
+//! Correctly rounded square root (the same as std::sqrt).
+template <int N>
+inline typename V<N>::d sqrt(typename V<N>::d v) {
+#if defined(__AVX2__)
+  if constexpr (N == 4) return reinterpret_cast<typename V<N>::d>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(v)));
+#endif
+#if defined(__SSE2__)
+  if constexpr (N == 2) return reinterpret_cast<typename V<N>::d>(_mm_sqrt_pd(reinterpret_cast<__m128d>(v)));
+#endif
+  typename V<N>::d r;
+  for (int l = 0; l < N; ++l) r[l] = __builtin_sqrt(v[l]);
+  return r;
+}
+//! static_cast<int>(v) lane by lane, as doubles (exact), and the integers themselves.
+template <int N>
+inline typename V<N>::d trunc_index(typename V<N>::d v, int* idx) {
+#if defined(__AVX2__)
+  if constexpr (N == 4) {
+    const __m128i i = _mm256_cvttpd_epi32(reinterpret_cast<__m256d>(v));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(idx), i);
+    return reinterpret_cast<typename V<N>::d>(_mm256_cvtepi32_pd(i));
+  }
+#endif
+  typename V<N>::d r;
+  for (int l = 0; l < N; ++l) {
+    idx[l] = static_cast<int>(v[l]);
+    r[l] = idx[l];
+  }
+  return r;
+}
+//! table[idx[l]] lane by lane.
+template <int N>
+inline typename V<N>::d gather(const double* table, const int* idx) {
+#if defined(__AVX2__)
+  if constexpr (N == 4)
+    return reinterpret_cast<typename V<N>::d>(_mm256_mask_i32gather_pd(
+        _mm256_setzero_pd(), table, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx)),
+        _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8));
+#endif
+  typename V<N>::d r;
+  for (int l = 0; l < N; ++l) r[l] = table[idx[l]];
+  return r;
+}
+
+//! atan2 of each lane with exactly the operations of fdyn::atan2_fast (math/fast_trig.hpp), so the
+//! result is bit-identical to it (unit test).
+template <int N>
+inline typename V<N>::d atan2_fast(typename V<N>::d y, typename V<N>::d x) {
+  using vd = typename V<N>::d;
+  using vm = typename V<N>::m;
+  static constexpr double kAtanEighths[9] = {0.0,
+                                             0.12435499454676144,
+                                             0.24497866312686414,
+                                             0.35877067027057225,
+                                             0.4636476090008061,
+                                             0.5585993153435624,
+                                             0.6435011087932844,
+                                             0.7188299996216245,
+                                             0.7853981633974483};
+  const vd ax = abs<N>(x), ay = abs<N>(y);
+  const vm swap = ay > ax;
+  const vd num = select<N>(swap, ax, ay), den = select<N>(swap, ay, ax);
+  const vm zero = den == 0.0;
+  const vd z = num / select<N>(zero, splat<N>(1.0), den);  // [0, 1]; 0 where den = 0 (then num = 0 too)
+  int k[N];
+  const vd kd = trunc_index<N>(z * 8.0 + 0.5, k);
+  const vd c = 0.125 * kd;
+  const vd zp = (z - c) / (1.0 + z * c);
+  const vd w = zp * zp, w2 = w * w;
+  const vd poly =
+      (1.0 - w * (1.0 / 3.0)) + w2 * ((1.0 / 5.0 - w * (1.0 / 7.0)) + w2 * (1.0 / 9.0 - w * (1.0 / 11.0)));
+  vd a = gather<N>(kAtanEighths, k) + zp * poly;
+  a = select<N>(swap, 0.5 * std::numbers::pi - a, a);
+  a = select<N>(x < 0.0, std::numbers::pi - a, a);
+  a = select<N>(y < 0.0, -a, a);
+  return select<N>(zero, splat<N>(0.0), a);
+}
+
+}  // namespace
+}  // namespace fdyn::simd_lanes

@@ -1,0 +1,167 @@
+//! The SIMD blade-element kernels (rotor/blade_kernel.hpp): the baseline (two lanes) and the AVX2
+//! form (four lanes, chosen at run time) against a scalar reference written here, bit for bit, and
+//! whole rotor evaluations at both levels. Both levels run on this machine when it has AVX2 (the
+//! baseline is called directly, not through the CPU check).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "fdyn/build_info.hpp"
+#include "fdyn/rotor/blade_kernel.hpp"
+#include "fdyn/rotor/rotor.hpp"
+#include "fdyn/rotor/section_lookup.hpp"
+
+using namespace fdyn;
+using rotor_detail::BladeKernelInput;
+using rotor_detail::BladeSums;
+using rotor_detail::ElementArrays;
+using rotor_detail::SimdLevel;
+
+namespace {
+const std::string kData = std::string(FDYN_SOURCE_DIR) + "/data/";
+
+// The scalar element loop (the operations of RotorModel::blade_loads' reference loop, exact-angle
+// theory): atan2_fast, SectionLookup::eval, sums in element order.
+BladeSums scalar_reference(const ElementArrays& A, int n, const rotor_detail::SectionLookup& lk, const Airfoil& af,
+                           const BladeKernelInput& in) {
+  BladeSums r{};
+  for (int k = 0; k < n; ++k) {
+    const double vi = (in.l0 + in.grad * A.rbar[k]) * in.kind;
+    const double UT = in.T0 + in.T1 * A.rho[k];
+    const double UP = in.P0 + in.P1 * A.rho[k] + vi * in.cb;
+    const double U2 = UT * UT + UP * UP;
+    if (U2 < 1e-12) continue;
+    const double U = std::sqrt(U2);
+    const double al = in.theta_b + A.twist[k] - atan2_fast(UP, UT);
+    double cl, cd;
+    lk.eval(af, al, 0.0, cl, cd);
+    const double q = in.rho_air * A.half_c_w[k] * U;
+    const double fn = q * (cl * UT - cd * UP);
+    const double ft = -q * (cd * UT + cl * UP);
+    r.fn += fn;
+    r.ft += ft;
+    if (in.radial_drag) r.fb += in.rho_air * A.half_c_w[k] * cd * U * (in.R0 - vi * in.sb);
+    r.m_flap += A.rho[k] * fn;
+    r.m_lag += A.rho[k] * ft;
+    r.m_rt += A.r[k] * fn;
+    r.q_shaft -= (in.e + A.rho[k] * in.cb) * ft;
+  }
+  return r;
+}
+
+void expect_same(const BladeSums& a, const BladeSums& b, const char* what) {
+  EXPECT_EQ(a.fn, b.fn) << what;
+  EXPECT_EQ(a.ft, b.ft) << what;
+  EXPECT_EQ(a.fb, b.fb) << what;
+  EXPECT_EQ(a.m_flap, b.m_flap) << what;
+  EXPECT_EQ(a.m_lag, b.m_lag) << what;
+  EXPECT_EQ(a.m_rt, b.m_rt) << what;
+  EXPECT_EQ(a.q_shaft, b.q_shaft) << what;
+}
+}  // namespace
+
+// Random blades (forward and reverse flow, large angles that need wrapping, zero-velocity elements,
+// 2..64 elements) through both kernels and the scalar reference: equal with ==.
+TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
+  const AirfoilPtr af = load_airfoil(kData + "airfoils/naca23012.yaml");
+  rotor_detail::SectionLookup lk;
+  lk.build(*af);
+  ASSERT_TRUE(lk.all_exact());
+  const bool have_avx2 = rotor_detail::simd_level_available(SimdLevel::avx2);
+  std::mt19937_64 g(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared_avx2 = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = 2 + trial % 63;
+    ElementArrays A{};
+    for (int k = 0; k < rotor_detail::kPaddedElements; ++k) {
+      const int j = std::min(k, n - 1);
+      A.r[k] = 0.3 + 2.2 * (j + 0.5) / n;
+      A.rho[k] = A.r[k] - 0.1;
+      A.rbar[k] = A.r[k] / 2.5;
+      A.half_c_w[k] = k < n ? 0.02 * (1.0 + 0.3 * u(g)) : 0.0;
+      A.twist[k] = 0.3 * u(g);
+    }
+    BladeKernelInput in{};
+    in.T0 = 30.0 * u(g);
+    in.T1 = trial % 4 == 0 ? -80.0 * std::abs(u(g)) : 80.0 * u(g);  // reverse flow on part of the blade
+    in.P0 = 20.0 * u(g);
+    in.P1 = 5.0 * u(g);
+    in.R0 = 10.0 * u(g);
+    in.theta_b = trial % 9 == 0 ? 7.0 * u(g) : 0.4 * u(g);  // beyond +-pi: wrapped
+    in.cb = std::cos(0.2 * u(g));
+    in.sb = std::sin(0.2 * u(g));
+    in.e = 0.1;
+    in.l0 = 0.05 * u(g);
+    in.grad = 0.02 * u(g);
+    in.kind = 200.0;
+    in.rho_air = 1.1;
+    in.radial_drag = trial % 2 == 0;
+    if (trial % 11 == 0) {  // U = 0 at some elements: skipped
+      in.T0 = in.T1 = in.P1 = 0.0;
+      in.P0 = -(in.l0 + in.grad * A.rbar[1]) * in.kind * in.cb;
+      in.grad = 0.0;
+    }
+    const BladeSums ref = scalar_reference(A, n, lk, *af, in);
+    BladeSums base{};
+    rotor_detail::blade_kernel_baseline(A, n, lk.grid_nodes(), in, base);
+    expect_same(base, ref, "baseline");
+    if (have_avx2) {
+      BladeSums wide{};
+      rotor_detail::blade_kernel_avx2(A, n, lk.grid_nodes(), in, wide);
+      expect_same(wide, ref, "avx2");
+      ++compared_avx2;
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  if (!have_avx2) GTEST_SKIP() << "no AVX2 on this CPU: the baseline kernel was checked alone";
+  EXPECT_EQ(compared_avx2, 3000);
+}
+
+// The whole rotor at both levels: the same derivatives and hub loads (==), both load forms, with
+// shaft motion and the hub acceleration response.
+TEST(RotorKernels, RotorEvaluationIsTheSameAtEveryLevel) {
+  const RotorModel shipped = RotorModel::load(kData + "rotors/paper000_rotor.yaml");
+  EXPECT_EQ(rotor_detail::blade_kernel(SimdLevel::baseline), &rotor_detail::blade_kernel_baseline);
+  for (LoadForm form : {LoadForm::individual_blades, LoadForm::revolution_average}) {
+    RotorOptions o = shipped.params().options;
+    o.load_form = form;
+    const RotorModel m = shipped.with_options(o);
+    const RotorModel base = m.with_simd_level(SimdLevel::baseline);
+    const RotorModel wide = m.with_simd_level(SimdLevel::avx2);
+    EXPECT_EQ(base.simd_level(), SimdLevel::baseline);
+    RotorInput in;
+    in.omega = m.params().omega_nominal;
+    in.collective = deg2rad(9.0);
+    in.cyclic_cos = deg2rad(1.0);
+    in.cyclic_sin = deg2rad(-2.0);
+    in.v_air_s = Vec3(-35.0, -3.0, 4.0);
+    in.omega_s = Vec3(0.1, -0.05, 0.2);
+    in.omega_dot_s = Vec3(0.3, 0.1, -0.2);
+    in.specific_force_s = Vec3(0.5, 9.9, -0.3);
+    RotorState x = m.initial_state(in);
+    for (int i = 0; i < m.n_flap(); ++i) {
+      x.beta[i] = 0.04 + 0.01 * i;
+      x.beta_dot[i] = -0.3 + 0.2 * i;
+    }
+    for (double az : {0.0, 0.7, 2.9}) {
+      in.azimuth = az;
+      RotorState d0, d1;
+      RotorLoads l0, l1;
+      RotorAccelerationResponse a0, a1;
+      base.evaluate(x, in, d0, l0, &a0);
+      wide.evaluate(x, in, d1, l1, &a1);
+      EXPECT_GT(l0.element_evaluations, 0);
+      for (int i = 0; i < m.n_flap(); ++i) EXPECT_EQ(d0.beta_dot[i], d1.beta_dot[i]);
+      EXPECT_EQ(d0.inflow[0], d1.inflow[0]);
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_EQ(l0.force_s[j], l1.force_s[j]);
+        EXPECT_EQ(l0.moment_s[j], l1.moment_s[j]);
+      }
+      EXPECT_EQ(l0.torque, l1.torque);
+      EXPECT_TRUE(a0.load == a1.load);
+      EXPECT_TRUE(a0.flap == a1.flap);
+    }
+  }
+}
