@@ -235,16 +235,20 @@ TEST(AeroSurface, RotorWashSeenByStripsUnderTheRotor) {
   EXPECT_GT(washed.loads.force_b.y(), base.loads.force_b.y());
 }
 
-// The two-strip vector form of surface_loads() repeats the scalar form's operations lane by lane:
-// bit-identical results (reference: surface_loads_scalar) over random flows, body rates, rotor washes
-// (skewed, plain and absent), control deflections, odd and even strip counts, one-sided surfaces.
+// The strip kernels of surface_loads() (two lanes, baseline; four lanes, AVX2, when the CPU has it:
+// both are run here) repeat the scalar form's operations lane by lane: bit-identical results
+// (reference: surface_loads_scalar) over random flows (angles past +-180 deg included), body rates,
+// rotor washes (skewed, plain and absent), control deflections, odd and even strip counts, partial
+// vectors, one-sided surfaces.
 TEST(AeroSurface, VectorisedStripsEqualTheScalarForm) {
   std::uint64_t state = 12345;
   auto uni = [&](double a, double b) {  // xorshift: deterministic, no library dependence
     state ^= state << 13, state ^= state >> 7, state ^= state << 17;
     return a + (b - a) * static_cast<double>(state >> 11) / 9007199254740992.0;
   };
-  for (int strips : {3, 4, 7, 12}) {
+  std::vector<SimdLevel> levels{SimdLevel::baseline};
+  if (simd_level_available(SimdLevel::avx2)) levels.push_back(SimdLevel::avx2);
+  for (int strips : {1, 3, 4, 5, 7, 12, 32}) {
     LiftingSurfaceParams p = wing(strips % 2 ? strips + 1 : strips);
     if (strips % 2) {  // one-sided (fin-like) surface with an odd strip count
       p.symmetric = false;
@@ -271,13 +275,17 @@ TEST(AeroSurface, VectorisedStripsEqualTheScalarForm) {
       f.deflections = defl;
       f.deflection_count = 3;
       f.alpha_shift = uni(-0.1, 0.1);
-      const SurfaceResult a = surface_loads(p, k, f), b = surface_loads_scalar(p, k, f);
-      ASSERT_TRUE(a.loads.force_b == b.loads.force_b && a.loads.moment_b == b.loads.moment_b)
-          << "strips " << strips << " trial " << trial;
-      ASSERT_EQ(a.lift_coefficient, b.lift_coefficient);
-      ASSERT_EQ(a.max_alpha_eff, b.max_alpha_eff);
-      ASSERT_EQ(a.lift, b.lift);
-      ASSERT_EQ(a.wash_fraction, b.wash_fraction);
+      f.alpha_shift = trial % 10 == 0 ? uni(-4.0, 4.0) : uni(-0.1, 0.1);
+      const SurfaceResult b = surface_loads_scalar(p, k, f);
+      for (SimdLevel level : levels) {
+        const SurfaceResult a = surface_loads(p, k, f, level);
+        ASSERT_TRUE(a.loads.force_b == b.loads.force_b && a.loads.moment_b == b.loads.moment_b)
+            << "strips " << strips << " trial " << trial << " " << to_string(level);
+        ASSERT_EQ(a.lift_coefficient, b.lift_coefficient);
+        ASSERT_EQ(a.max_alpha_eff, b.max_alpha_eff);
+        ASSERT_EQ(a.lift, b.lift);
+        ASSERT_EQ(a.wash_fraction, b.wash_fraction);
+      }
     }
   }
 }

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "fdyn/math/fast_trig.hpp"
-#include "fdyn/math/simd.hpp"
 
 namespace fdyn {
 
@@ -143,12 +142,24 @@ void LiftingSurfaceParams::finalize() {
     for (std::size_t c = 0; c < controls.size(); ++c)
       if (!(std::abs(eta) < controls[c].eta_inner || std::abs(eta) > controls[c].eta_outer)) strip_controls[i] |= 1u << c;
   }
+  static_assert(aero_detail::kStripArrayLength == kMaxSurfaceStrips && aero_detail::kStripMaxControls == kMaxControlsPerSurface);
+  strip_arrays = aero_detail::StripArrays{};
   for (int i = 0; i < kMaxSurfaceStrips; ++i) {
-    const Vec3& q = strip_pos_b[static_cast<std::size_t>(std::min(i, strips - 1))];
+    const int j = std::min(i, strips - 1);
+    const Vec3& q = strip_pos_b[static_cast<std::size_t>(j)];
     strip_x[i] = q.x();
     strip_y[i] = q.y();
     strip_z[i] = q.z();
+    strip_arrays.x[i] = q.x();
+    strip_arrays.y[i] = q.y();
+    strip_arrays.z[i] = q.z();
+    for (std::size_t c = 0; c < controls.size(); ++c) {
+      const bool covered = i < strips && (strip_controls[static_cast<std::size_t>(i)] >> c & 1u);
+      strip_arrays.control_mask[c][i] = covered ? -1 : 0;
+      strip_arrays.control_factor[c][i] = controls[c].antisymmetric ? strip_side[static_cast<std::size_t>(j)] : 1.0;
+    }
   }
+  simd_level = best_simd_level();
   strip_table = StripSolutionTable{};
   if (!(strip_table_step >= 0.0) || strip_table_step > kMaxStripTableStep)
     throw InputError("lifting surface '" + name + "': strip_table_step must be 0 (exact solve) .. 2 deg");
@@ -242,132 +253,80 @@ SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const Airframe
   return res;
 }
 
-namespace {
-using simd::vd;
-using simd::vm;
-inline vd vmax(vd a, vd b) { return simd::select(a < b, b, a); }  // std::max(a, b)
-inline vd vclamp01(vd v) {                                          // std::clamp(v, 0.0, 1.0)
-  return simd::select(v < 0.0, simd::splat(0.0), simd::select(1.0 < v, simd::splat(1.0), v));
+SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f) {
+  return surface_loads(p, k, f, p.simd_level);
 }
 
-//! RotorWash::weight() with the terms that do not depend on the point computed once per
-//! evaluation; weights(x, y, z) repeats its operations lane by lane (bit-identical).
-struct WashLanes {
-  bool none = true;  // weight 0 everywhere (no tube, or the wake in the disk plane)
-  bool skewed = false;
-  double hx = 0, hy = 0, hz = 0, dx = 0, dy = 0, dz = 0, nx = 0, ny = 0, nz = 0, c = 1, edge = 0, band = 1;
-  explicit WashLanes(const RotorWash& w) {
-    if (w.radius <= 0.0) return;
-    skewed = !w.disk_normal_b.isZero();
-    if (skewed) {
-      c = w.direction_b.dot(w.disk_normal_b);
-      if (c <= kMinWakeSkewCosine) return;
+SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f,
+                            SimdLevel level) {
+  using aero_detail::kStripMaxWashes;
+  if (f.wash_count > kStripMaxWashes || p.strip_table.empty()) return surface_loads_scalar(p, k, f);
+  static_assert(sizeof(StripSolution) == 4 * sizeof(double));
+  aero_detail::StripKernelInput in;
+  in.strips = p.strips;
+  in.arrays = &p.strip_arrays;
+  for (int j = 0; j < 3; ++j) {
+    in.va[j] = k.v_air_b[j];
+    in.om[j] = k.omega_b[j];
+    in.cg[j] = k.cg_b[j];
+    in.xs[j] = p.axes_b(j, 0);
+    in.ys[j] = p.axes_b(j, 1);
+    in.zs[j] = p.axes_b(j, 2);
+  }
+  in.alpha_shift = f.alpha_shift;
+  // The washes' point-independent terms (RotorWash::weight()).
+  in.wash_count = f.wash_count;
+  for (int w = 0; w < f.wash_count; ++w) {
+    const RotorWash& rw = f.washes[w];
+    aero_detail::StripWash& o = in.wash[w];
+    o = aero_detail::StripWash{};
+    o.none = true;
+    o.c = 1.0;
+    o.band = 1.0;
+    if (rw.radius <= 0.0) continue;
+    o.skewed = !rw.disk_normal_b.isZero();
+    if (o.skewed) {
+      o.c = rw.direction_b.dot(rw.disk_normal_b);
+      if (o.c <= kMinWakeSkewCosine) continue;
     }
-    none = false;
-    hx = w.hub_b.x(), hy = w.hub_b.y(), hz = w.hub_b.z();
-    dx = w.direction_b.x(), dy = w.direction_b.y(), dz = w.direction_b.z();
-    nx = w.disk_normal_b.x(), ny = w.disk_normal_b.y(), nz = w.disk_normal_b.z();
-    band = std::max(w.blend, 1e-6) * w.radius;
-    edge = w.radius + 0.5 * band;
+    o.none = false;
+    o.hx = rw.hub_b.x(), o.hy = rw.hub_b.y(), o.hz = rw.hub_b.z();
+    o.dx = rw.direction_b.x(), o.dy = rw.direction_b.y(), o.dz = rw.direction_b.z();
+    o.nx = rw.disk_normal_b.x(), o.ny = rw.disk_normal_b.y(), o.nz = rw.disk_normal_b.z();
+    o.band = std::max(rw.blend, 1e-6) * rw.radius;
+    o.edge = rw.radius + 0.5 * o.band;
+    o.vx = rw.velocity_b.x(), o.vy = rw.velocity_b.y(), o.vz = rw.velocity_b.z();
   }
-  vd weights(vd px, vd py, vd pz) const {
-    const vd ex = px - hx, ey = py - hy, ez = pz - hz;
-    const vd s = skewed ? ((ex * nx + ey * ny) + ez * nz) / c : (ex * dx + ey * dy) + ez * dz;
-    const vd rx = ex - s * dx, ry = ey - s * dy, rz = ez - s * dz;
-    const vd r = simd::sqrt((rx * rx + ry * ry) + rz * rz);
-    const vd u = vclamp01((edge - r) / band);
-    return simd::select(s <= 0.0, simd::splat(0.0), u * u * (3.0 - 2.0 * u));
-  }
-};
-}  // namespace
-
-SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f) {
-  constexpr int kMaxWashes = 4;
-  if (f.wash_count > kMaxWashes) return surface_loads_scalar(p, k, f);
-  SurfaceResult res;
-  const Vec3 x_s = p.axes_b.col(0), y_s = p.axes_b.col(1), z_s = p.axes_b.col(2);
-  const double strip_area = p.area / p.strips;
-  const double piea = kPi * p.oswald * p.aspect_ratio;
-  // Per evaluation: the washes' point-independent terms and each control's angle tau * delta.
-  const WashLanes washes[kMaxWashes] = {
-      WashLanes(f.wash_count > 0 ? f.washes[0] : RotorWash{}), WashLanes(f.wash_count > 1 ? f.washes[1] : RotorWash{}),
-      WashLanes(f.wash_count > 2 ? f.washes[2] : RotorWash{}), WashLanes(f.wash_count > 3 ? f.washes[3] : RotorWash{})};
-  double control_angle[kMaxControlsPerSurface] = {};
-  unsigned active_controls = 0;
+  // Each control's angle tau * delta.
+  in.n_controls = static_cast<int>(p.controls.size());
+  in.active_controls = 0;
   for (std::size_t c = 0; c < p.controls.size(); ++c) {
     const ControlSurfaceParams& cs = p.controls[c];
+    in.control_angle[c] = 0.0;
     if (cs.channel >= f.deflection_count) continue;
-    active_controls |= 1u << c;
-    control_angle[c] = cs.tau * std::clamp(f.deflections[cs.channel], -cs.max_deflection, cs.max_deflection);
+    in.active_controls |= 1u << c;
+    in.control_angle[c] = cs.tau * std::clamp(f.deflections[cs.channel], -cs.max_deflection, cs.max_deflection);
   }
-  // Pass 1, two strips per vector: local velocity, wash, in-plane speed and geometric angle.
-  const Vec3& va = k.v_air_b;
-  const Vec3& om = k.omega_b;
-  const Vec3& cg = k.cg_b;
-  double s_u[kMaxSurfaceStrips], s_wn[kMaxSurfaceStrips], s_V2[kMaxSurfaceStrips], s_V[kMaxSurfaceStrips],
-      s_alpha[kMaxSurfaceStrips], s_wash[kMaxSurfaceStrips];
-  for (int i = 0; i < p.strips; i += simd::kLanes) {
-    const vd px = simd::load(p.strip_x.data() + i), py = simd::load(p.strip_y.data() + i),
-             pz = simd::load(p.strip_z.data() + i);
-    const vd ax = px - cg.x(), ay = py - cg.y(), az = pz - cg.z();  // pos - cg
-    vd vx = va.x() + (om.y() * az - om.z() * ay);                 // v_air + omega x (pos - cg)
-    vd vy = va.y() + (om.z() * ax - om.x() * az);
-    vd vz = va.z() + (om.x() * ay - om.y() * ax);
-    vd wash_w = simd::splat(0.0);
-    for (int w = 0; w < f.wash_count; ++w) {
-      const WashLanes& wl = washes[w];
-      if (wl.none) continue;
-      const vd wt = wl.weights(px, py, pz);
-      const vm in = wt > 0.0;
-      if (!simd::any(in)) continue;
-      const Vec3& vel = f.washes[w].velocity_b;
-      vx = simd::select(in, vx - wt * vel.x(), vx);
-      vy = simd::select(in, vy - wt * vel.y(), vy);
-      vz = simd::select(in, vz - wt * vel.z(), vz);
-      wash_w = simd::select(in, vmax(wash_w, wt), wash_w);
-    }
-    const vd u = (vx * x_s.x() + vy * x_s.y()) + vz * x_s.z();
-    const vd wn = (vx * y_s.x() + vy * y_s.y()) + vz * y_s.z();
-    const vd V2 = u * u + wn * wn;
-    vd alpha = simd::atan2_fast(-wn, u) + f.alpha_shift;
-    for (std::size_t c = 0; c < p.controls.size(); ++c) {
-      if (!(active_controls >> c & 1u)) continue;
-      for (int l = 0; l < simd::kLanes; ++l)
-        if (p.strip_controls[static_cast<std::size_t>(i + l)] >> c & 1u)
-          alpha[l] += control_angle[c] * (p.controls[c].antisymmetric ? p.strip_side[static_cast<std::size_t>(i + l)] : 1.0);
-    }
-    simd::store(s_u + i, u);
-    simd::store(s_wn + i, wn);
-    simd::store(s_V2 + i, V2);
-    simd::store(s_V + i, simd::sqrt(V2));
-    simd::store(s_alpha + i, alpha);
-    simd::store(s_wash + i, wash_w);
-  }
-  // Pass 2, strip by strip: the strip solution, forces and moments, summed in strip order.
-  const double half_rho = 0.5 * k.density;
-  double cl_sum = 0.0;
-  for (int i = 0; i < p.strips; ++i) {
-    res.wash_fraction += s_wash[i] / p.strips;
-    const double V2 = s_V2[i];
-    if (V2 < 1e-12) continue;
-    const double u = s_u[i], wn = s_wn[i], V = s_V[i];
-    const double alpha = wrap_pi(s_alpha[i]);
-    const StripSolution st = p.strip_table.empty() ? solve_strip(p, alpha) : p.strip_table(alpha);
-    const double ai = st.alpha_i;
-    const double cl = st.cl;
-    const double cd = std::max(p.cxa0 + p.k_profile * cl * cl, st.cd_section) + cl * cl / piea;
-    res.max_alpha_eff = std::max(res.max_alpha_eff, std::abs(wrap_pi(alpha - ai - p.alpha0)));
-    const double qS = half_rho * V2 * strip_area * p.q_ratio;
-    const double fx = qS * (cl * (-wn) - cd * u) / V;
-    const double fy = qS * (cl * u - cd * wn) / V;
-    const Vec3 F = fx * x_s + fy * y_s;
-    const Vec3& pos = p.strip_pos_b[i];
-    res.loads.force_b += F;
-    res.loads.moment_b += (pos - cg).cross(F) + (qS * p.chord * st.cm) * z_s;
-    res.lift += fy;
-    cl_sum += cl;
-  }
-  res.lift_coefficient = cl_sum / p.strips;
+  in.cxa0 = p.cxa0;
+  in.k_profile = p.k_profile;
+  in.piea = kPi * p.oswald * p.aspect_ratio;
+  in.alpha0 = p.alpha0;
+  in.half_rho = 0.5 * k.density;
+  in.strip_area = p.area / p.strips;
+  in.q_ratio = p.q_ratio;
+  in.chord = p.chord;
+  in.table = &p.strip_table.node.front().cl;
+  in.table_last = static_cast<int>(p.strip_table.node.size()) - 2;
+  in.table_inv_step = p.strip_table.inv_step;
+  aero_detail::StripSums sums{};
+  aero_detail::strip_kernel(level)(in, sums);
+  SurfaceResult res;
+  res.loads.force_b = Vec3(sums.force[0], sums.force[1], sums.force[2]);
+  res.loads.moment_b = Vec3(sums.moment[0], sums.moment[1], sums.moment[2]);
+  res.lift = sums.lift;
+  res.wash_fraction = sums.wash_fraction;
+  res.max_alpha_eff = sums.max_alpha_eff;
+  res.lift_coefficient = sums.cl_sum / p.strips;
   return res;
 }
 

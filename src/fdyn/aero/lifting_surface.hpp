@@ -39,6 +39,7 @@
 
 #include "fdyn/aero/airfoil.hpp"
 #include "fdyn/aero/loads.hpp"
+#include "fdyn/aero/strip_kernel.hpp"
 #include "fdyn/io/config.hpp"
 
 namespace fdyn {
@@ -134,6 +135,10 @@ struct LiftingSurfaceParams {
   std::array<double, kMaxSurfaceStrips> strip_x{}, strip_y{}, strip_z{}, strip_side{};
   std::array<unsigned, kMaxSurfaceStrips> strip_controls{};
   StripSolutionTable strip_table;  //!< empty when strip_table_step == 0
+  //! The strip points and control coverage for the SIMD strip kernel (aero/strip_kernel.hpp).
+  aero_detail::StripArrays strip_arrays{};
+  //! Instruction-set level of surface_loads() (the widest available; results are the same at every level).
+  SimdLevel simd_level = SimdLevel::baseline;
   //! Fills the derived fields (frame, strip positions, strip table); throws InputError when
   //! inconsistent. Call again after changing any parameter.
   void finalize();
@@ -182,10 +187,13 @@ struct SurfaceResult {
 //! table samples.
 StripSolution solve_strip(const LiftingSurfaceParams& p, double alpha);
 
-//! Evaluates the loads of a surface. Pure function, no allocation. The strips' flow (velocity,
-//! rotor wash, angle) is computed two strips at a time (math/simd.hpp) with the operations of the
-//! scalar form, so the result is bit-identical to surface_loads_scalar() (unit test).
+//! Evaluates the loads of a surface. Pure function, no allocation. With a strip table, the strips
+//! run in the SIMD strip kernel (aero/strip_kernel.hpp: two or four strips per vector) with the
+//! operations of the scalar form, so the result is bit-identical to surface_loads_scalar() (unit test).
 SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f);
+//! The same with the strip kernel of the given instruction-set level (tests, benchmarks).
+SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f,
+                            SimdLevel level);
 //! The same, one strip at a time (reference form of surface_loads()).
 SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f);
 

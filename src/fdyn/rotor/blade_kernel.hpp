@@ -7,6 +7,8 @@
 //! scalar order and sum in element order, so they are bit-identical (unit test). Plain data only
 //! here: the AVX2 translation unit includes nothing that could give it an inline function of
 //! external linkage.
+#include "fdyn/math/simd_level.hpp"
+
 namespace fdyn::rotor_detail {
 
 //! Per-element constants as structure of arrays, padded to kPaddedElements (a multiple of every
@@ -56,12 +58,9 @@ void blade_kernel_baseline(const ElementArrays& el, int n_el, const double* grid
 void blade_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput& in,
                        BladeSums& out);
 
-enum class SimdLevel { baseline, avx2 };
-//! Whether this build has the kernel and this CPU can run it.
-bool simd_level_available(SimdLevel level);
-//! The widest available level, unless the environment variable FDYN_SIMD is "baseline".
-SimdLevel best_simd_level();
-const char* to_string(SimdLevel level);
+using fdyn::SimdLevel;
+using fdyn::simd_level_available;
+//! The kernel of `level` (the baseline when the CPU lacks it).
 BladeKernel blade_kernel(SimdLevel level);
 
 }  // namespace fdyn::rotor_detail

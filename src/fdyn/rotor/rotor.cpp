@@ -171,7 +171,7 @@ void RotorModel::init(bool build_lookup) {
   }
   if (build_lookup) {
     lookup_.build(*p_.airfoil);
-    simd_level_ = rotor_detail::best_simd_level();
+    simd_level_ = best_simd_level();
     kernel_ = rotor_detail::blade_kernel(simd_level_);
   }
 }
@@ -185,7 +185,7 @@ RotorModel RotorModel::with_options(const RotorOptions& o) const {
 }
 RotorModel RotorModel::with_simd_level(rotor_detail::SimdLevel level) const {
   RotorModel m = *this;
-  m.simd_level_ = rotor_detail::simd_level_available(level) ? level : rotor_detail::SimdLevel::baseline;
+  m.simd_level_ = simd_level_available(level) ? level : rotor_detail::SimdLevel::baseline;
   m.kernel_ = rotor_detail::blade_kernel(m.simd_level_);
   return m;
 }

@@ -1,0 +1,19 @@
+//! The strip kernel with the baseline instruction set (two lanes) and the choice by level
+//! (strip_kernel.hpp).
+#include "fdyn/aero/strip_kernel.hpp"
+
+#include "fdyn/aero/strip_kernel_lanes.hpp"
+
+namespace fdyn::aero_detail {
+
+void strip_kernel_baseline(const StripKernelInput& in, StripSums& out) { strip_kernel_lanes<2>(in, out); }
+
+StripKernel strip_kernel(SimdLevel level) {
+#if defined(FDYN_HAVE_AVX2_KERNELS)
+  if (level == SimdLevel::avx2 && simd_level_available(level)) return &strip_kernel_avx2;
+#endif
+  (void)level;
+  return &strip_kernel_baseline;
+}
+
+}  // namespace fdyn::aero_detail
