@@ -273,8 +273,9 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
   }
   // The acceleration response of the individual blades is filled in the blade loop below.
   const bool accel_blades = accel && p_.options.load_form == LoadForm::individual_blades;
+  AccelLoadSums accel_sums;
   if (accel_blades) {
-    accel->load.setZero();
+    accel_sums = AccelLoadSums{};
     accel->flap.setZero();
   } else if (accel) {
     acceleration_response(x, in, *accel);
@@ -401,7 +402,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       tr.sp = sa * blade_cos_[k] + ca * blade_sin_[k];
       tr.cb = std::cos(x.beta[k]);
       tr.sb = std::sin(x.beta[k]);
-      if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, *accel);
+      if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, accel_sums, *accel);
       BladeResult br{};
       blade_loads(in, tr, x.beta[k], x.beta_dot[k], fld, br);
       evals += n_el_;
@@ -414,6 +415,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       b1c += 2.0 * x.beta[k] * tr.cp / N;
       b1s += 2.0 * x.beta[k] * tr.sp / N;
     }
+    if (accel_blades) accel_store(accel_sums, *accel);
     L.a0 = b0;
     if (N >= 3) {
       L.a1 = -b1c;

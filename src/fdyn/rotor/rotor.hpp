@@ -243,13 +243,21 @@ class RotorModel {
     double cp, sp, cb, sb;  //!< cos/sin of the azimuth and of the flap angle
   };
   static constexpr int kMaxAzimuth = 360;  //!< n_azimuth limit (stack arrays of the revolution average)
+  static constexpr int kAccelColumns = 6;  //!< the input columns (a whole number of two-lane vectors)
   struct AccelStation {  //!< one blade station's terms of acceleration_response()
-    double er[3], n[3], dG[6], dQ[6];
+    double er[3], n[3], dG[kAccelColumns], dQ[kAccelColumns];
+  };
+  //! The hub-load rows of RotorAccelerationResponse::load as they are summed over the blades: row
+  //! by row (columns contiguous, for the two-lane sums), copied into the matrix at the end.
+  struct AccelLoadSums {
+    double row[6][kAccelColumns];
   };
   AccelStation accel_station(double cp, double sp, double cb, double sb) const;
-  void accel_add_load(const AccelStation& st, const double* dbdd, double wgt, RotorAccelerationResponse& r) const;
-  //! Individual blade k at azimuth cos/sin cp, sp and flap cos/sin cb, sb into r.
-  void accel_blade(double cp, double sp, double cb, double sb, int k, RotorAccelerationResponse& r) const;
+  void accel_add_load(const AccelStation& st, const double* dbdd, double wgt, AccelLoadSums& sums) const;
+  static void accel_store(const AccelLoadSums& sums, RotorAccelerationResponse& r);
+  //! Individual blade k at azimuth cos/sin cp, sp and flap cos/sin cb, sb into sums and r.flap.
+  void accel_blade(double cp, double sp, double cb, double sb, int k, AccelLoadSums& sums,
+                   RotorAccelerationResponse& r) const;
   void init(bool build_lookup = true);
   void blade_loads(const RotorInput& in, const BladeTrig& trig, double beta, double beta_dot,
                    const InflowField& inflow, BladeResult& out) const;

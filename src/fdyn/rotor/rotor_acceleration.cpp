@@ -7,14 +7,19 @@
 
 #include <cmath>
 
+#include "fdyn/math/simd_lanes.hpp"
+
 namespace fdyn {
 
 // Columns: [omega_dot_s (3), specific_force_s (3)]. Per blade station, with the same kinematics as
 // evaluate(): G = -s wdot_x sin psi - wdot_z cos psi (+ terms in omega, not acceleration),
 // f_n = f . n, beta_ddot = (... - S_beta f_n - I_beta_a G) / I_beta, hub shear -(S_beta beta_ddot
-// + int m r dr G) n, hinge moment e e_r x shear. Written out component by component (the operations
-// of the former vector form, in the same order: the same results, a quarter of the instructions).
+// + int m r dr G) n, hinge moment e e_r x shear. Written out component by component, the six columns
+// two per SIMD vector (math/simd_lanes.hpp) and the load rows summed row by row (AccelLoadSums): the
+// operations of the former vector form in the same order, so the same results.
 RotorModel::AccelStation RotorModel::accel_station(double cp, double sp, double cb, double sb) const {
+  namespace sl = simd_lanes;
+  using vd = sl::V<2>::d;
   const double s = p_.sense;
   const BladeInertia& I = inertia_;
   AccelStation st;
@@ -22,43 +27,55 @@ RotorModel::AccelStation RotorModel::accel_station(double cp, double sp, double 
   st.er[1] = 0.0;
   st.er[2] = s * sp;
   for (int j = 0; j < 3; ++j) st.n[j] = -sb * st.er[j] + cb * (j == 1 ? 1.0 : 0.0);  // -sb e_r + cb e_y
-  const double dG[6] = {-s * sp, 0.0, -cp, 0.0, 0.0, 0.0};
-  const double dfn[6] = {0.0, 0.0, 0.0, st.n[0], st.n[1], st.n[2]};
-  for (int c = 0; c < 6; ++c) {
-    st.dG[c] = dG[c];
-    st.dQ[c] = -(I.s_beta * dfn[c] + I.i_beta_a * dG[c]) / I.i_beta;
+  const double dG[kAccelColumns] = {-s * sp, 0.0, -cp, 0.0, 0.0, 0.0};
+  const double dfn[kAccelColumns] = {0.0, 0.0, 0.0, st.n[0], st.n[1], st.n[2]};
+  for (int c = 0; c < 6; c += 2) {
+    const vd g = sl::load<2>(dG + c);
+    sl::store<2>(st.dG + c, g);
+    sl::store<2>(st.dQ + c, -(I.s_beta * sl::load<2>(dfn + c) + I.i_beta_a * g) / I.i_beta);
   }
   return st;
 }
 
-void RotorModel::accel_add_load(const AccelStation& st, const double* dbdd, double wgt,
-                                RotorAccelerationResponse& r) const {
+void RotorModel::accel_add_load(const AccelStation& st, const double* dbdd, double wgt, AccelLoadSums& sums) const {
+  namespace sl = simd_lanes;
+  using vd = sl::V<2>::d;
   const BladeInertia& I = inertia_;
   const double e = p_.hinge_offset;
   const double sa_axis = I.s_beta + e * I.mass;  // int m r dr (as in evaluate)
   const double we = wgt * e;
-  for (int c = 0; c < 6; ++c) {
-    const double g = I.s_beta * dbdd[c] + sa_axis * st.dG[c];
-    const double d0 = -st.n[0] * g, d1 = -st.n[1] * g, d2 = -st.n[2] * g;  // shear column c
-    r.load(0, c) += wgt * d0;
-    r.load(1, c) += wgt * d1;
-    r.load(2, c) += wgt * d2;
-    r.load(3, c) += we * (st.er[1] * d2 - st.er[2] * d1);  // e e_r x shear
-    r.load(4, c) += we * (st.er[2] * d0 - st.er[0] * d2);
-    r.load(5, c) += we * (st.er[0] * d1 - st.er[1] * d0);
+  const double n0 = -st.n[0], n1 = -st.n[1], n2 = -st.n[2];
+  for (int c = 0; c < 6; c += 2) {
+    const vd g = I.s_beta * sl::load<2>(dbdd + c) + sa_axis * sl::load<2>(st.dG + c);
+    const vd d0 = n0 * g, d1 = n1 * g, d2 = n2 * g;  // shear columns c, c + 1
+    const vd m0 = we * (st.er[1] * d2 - st.er[2] * d1);  // e e_r x shear
+    const vd m1 = we * (st.er[2] * d0 - st.er[0] * d2);
+    const vd m2 = we * (st.er[0] * d1 - st.er[1] * d0);
+    auto add = [&](int j, vd v) { sl::store<2>(sums.row[j] + c, sl::load<2>(sums.row[j] + c) + v); };
+    add(0, wgt * d0);
+    add(1, wgt * d1);
+    add(2, wgt * d2);
+    add(3, m0);
+    add(4, m1);
+    add(5, m2);
   }
+}
+
+void RotorModel::accel_store(const AccelLoadSums& sums, RotorAccelerationResponse& r) {
+  for (int c = 0; c < 6; ++c)
+    for (int j = 0; j < 6; ++j) r.load(j, c) = sums.row[j][c];
 }
 
 void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in, RotorAccelerationResponse& r) const {
   const int N = p_.n_blades;
-  r.load.setZero();
+  AccelLoadSums sums{};
   r.flap.setZero();
   if (p_.options.load_form == LoadForm::individual_blades) {
     const double ca = std::cos(in.azimuth), sa = std::sin(in.azimuth);
     for (int k = 0; k < N; ++k) {
       const double cp = ca * blade_cos_[k] - sa * blade_sin_[k];
       const double sp = sa * blade_cos_[k] + ca * blade_sin_[k];
-      accel_blade(cp, sp, std::cos(x.beta[k]), std::sin(x.beta[k]), k, r);
+      accel_blade(cp, sp, std::cos(x.beta[k]), std::sin(x.beta[k]), k, sums, r);
     }
   } else {
     const int Np = p_.options.n_azimuth;
@@ -86,17 +103,19 @@ void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in
     for (int j = 0; j < Np; ++j) {
       const AccelStation st = station(j);
       const double cp = station_cos_[j], sp = station_sin_[j];
-      double dbdd[6];
+      double dbdd[kAccelColumns] = {};
       for (int c = 0; c < 6; ++c) dbdd[c] = q0[c] + qc[c] * cp + qs[c] * sp;
-      accel_add_load(st, dbdd, wgt, r);
+      accel_add_load(st, dbdd, wgt, sums);
     }
   }
+  accel_store(sums, r);
 }
 
-void RotorModel::accel_blade(double cp, double sp, double cb, double sb, int k, RotorAccelerationResponse& r) const {
+void RotorModel::accel_blade(double cp, double sp, double cb, double sb, int k, AccelLoadSums& sums,
+                             RotorAccelerationResponse& r) const {
   const AccelStation st = accel_station(cp, sp, cb, sb);
   for (int c = 0; c < 6; ++c) r.flap(k, c) = st.dQ[c];
-  accel_add_load(st, st.dQ, 1.0, r);
+  accel_add_load(st, st.dQ, 1.0, sums);
 }
 
 }  // namespace fdyn
