@@ -69,6 +69,7 @@ TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
   lk.build(*af);
   ASSERT_TRUE(lk.all_exact());
   const bool have_avx2 = rotor_detail::simd_level_available(SimdLevel::avx2);
+  if (have_avx2) EXPECT_NE(rotor_detail::blade_kernel(SimdLevel::avx2), &rotor_detail::blade_kernel_baseline);
   std::mt19937_64 g(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int compared_avx2 = 0;
@@ -109,7 +110,7 @@ TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
     expect_same(base, ref, "baseline");
     if (have_avx2) {
       BladeSums wide{};
-      rotor_detail::blade_kernel_avx2(A, n, lk.grid_nodes(), in, wide);
+      rotor_detail::blade_kernel(SimdLevel::avx2)(A, n, lk.grid_nodes(), in, wide);
       expect_same(wide, ref, "avx2");
       ++compared_avx2;
     }
