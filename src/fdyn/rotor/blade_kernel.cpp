@@ -1,0 +1,22 @@
+//! The blade-element kernel with the baseline instruction set (two lanes) and the run-time choice
+//! of the widest available one (blade_kernel.hpp).
+#include "fdyn/rotor/blade_kernel.hpp"
+
+#include "fdyn/rotor/blade_kernel_lanes.hpp"
+
+namespace fdyn::rotor_detail {
+
+void blade_kernel_baseline(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput& in,
+                           BladeSums& out) {
+  blade_kernel_dispatch<2>(el, n_el, grid, in, out);
+}
+
+BladeKernel blade_kernel(SimdLevel level) {
+#if defined(FDYN_HAVE_AVX2_KERNELS)
+  if (level == SimdLevel::avx2 && simd_level_available(level)) return &blade_kernel_avx2;
+#endif
+  (void)level;
+  return &blade_kernel_baseline;
+}
+
+}  // namespace fdyn::rotor_detail
