@@ -191,12 +191,15 @@ commands:
 TEST(ControlBlocks, TablesFromAnotherFileInTheirUnitsAndActuatorSaturation) {
   test::TempDir d;
   std::ofstream(d.path() / "tables.yaml") << "trim:\n  theta:\n    x: [0 deg, 90 deg]\n    y: [0 km/h, 360 km/h]\n"
-                                             "    values: [[0 deg, 10 deg], [20 deg, 30 deg]]\n";
+                                             "    values: [[0 deg, 10 deg], [20 deg, 30 deg]]\n"
+                                             "  gain:\n    x: [0 deg, 90 deg]\n    y: [1, 3]\n";
   const std::string yaml = kHead + R"(
   - {name: a, type: constant, value: 0}
   - {name: d, type: constant, value: 45}
   - {name: v, type: constant, value: 50}
   - {name: t, type: lookup2d, inputs: [d, v], units: [deg, m/s, deg], table_from: {file: tables.yaml, path: trim.theta}}
+  - {name: k, type: lookup1d, input: d, units: [deg, "1"], table_from: {file: tables.yaml, path: trim.gain}}
+  - {name: t2, type: lookup2d, inputs: [d, v], units: [deg, m/s, deg], table_from: {file: tables.yaml, path: trim.theta}}
   - {name: big, type: constant, value: 50}
   - {name: act, type: actuator, input: big, min: -20, max: 20}
 )";
@@ -206,6 +209,9 @@ TEST(ControlBlocks, TablesFromAnotherFileInTheirUnitsAndActuatorSaturation) {
   Vec x = Vec::Zero(1), u = Vec::Zero(2), z = c->initial_state(0.0, x, outputs(), u);
   // bilinear: delta 45 of 90 -> 0.5, V 50 of 100 m/s -> 0.5: (0 + 10 + 20 + 30) / 4 = 15 deg
   EXPECT_NEAR(c->signal(z, "t"), 15.0, 1e-12);
+  // the file is read once for its three tables; each finds its own path (45 of 90 deg: 1 + 2 * 0.5)
+  EXPECT_NEAR(c->signal(z, "k"), 2.0, 1e-12);
+  EXPECT_NEAR(c->signal(z, "t2"), 15.0, 1e-12);
   c->update(0.0, x, outputs(), z, u);
   EXPECT_EQ(c->signal(z, "act.saturated"), 1.0);
 }

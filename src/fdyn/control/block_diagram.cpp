@@ -416,7 +416,7 @@ class BlockDiagramBuilder {
         break;
       case Kind::lookup1d: {
         b.in = {ref(bn["input"])};
-        const auto [t, u] = lookup_table_node(bn, 2);
+        const auto [t, u] = lookup_table_node(bn, 2, table_files_);
         const Table1D si = read_table1d(t, u[0].dim, u[1].dim);
         std::vector<double> x, y;
         for (double xi : si.x()) x.push_back(xi / u[0].factor), y.push_back(si(xi) / u[1].factor);
@@ -425,7 +425,7 @@ class BlockDiagramBuilder {
       }
       case Kind::lookup2d: {
         inputs(bn, b, 2);
-        const auto [t, u] = lookup_table_node(bn, 3);
+        const auto [t, u] = lookup_table_node(bn, 3, table_files_);
         const Table2D si = read_table2d(t, u[0].dim, u[1].dim, u[2].dim);
         std::vector<double> x, y, v;
         for (double xi : si.x()) x.push_back(xi / u[0].factor);
@@ -643,6 +643,7 @@ class BlockDiagramBuilder {
   std::map<std::string, int> index_;
   std::vector<std::string> units_;
   std::vector<ConfigNode> block_nodes_;
+  std::map<std::string, ConfigNode> table_files_;  //!< files read by table_from, each parsed once
   std::uint64_t seed_ = 0;
 };
 

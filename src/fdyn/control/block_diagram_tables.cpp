@@ -2,6 +2,7 @@
 //! the signals' units), function names, did-you-mean hints.
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "fdyn/control/block_diagram_detail.hpp"
@@ -19,7 +20,8 @@ std::string closest(const std::string& s, const std::vector<std::string>& names)
   return "";
 }
 
-std::pair<ConfigNode, std::vector<TableUnit>> lookup_table_node(const ConfigNode& bn, std::size_t n) {
+std::pair<ConfigNode, std::vector<TableUnit>> lookup_table_node(const ConfigNode& bn, std::size_t n,
+                                                                std::map<std::string, ConfigNode>& files) {
   std::vector<TableUnit> u(n);
   if (auto us = bn.get("units")) {
     const auto items = us->items(n, n);
@@ -43,14 +45,20 @@ std::pair<ConfigNode, std::vector<TableUnit>> lookup_table_node(const ConfigNode
   f.expect_keys({"file", "path"});
   const std::filesystem::path file = bn.file().parent_path() / f["file"].string();
   if (!std::filesystem::exists(file)) f["file"].fail("an existing file (no '" + file.string() + "')");
-  ConfigNode node = ConfigNode::load_file(file);
+  auto it = files.find(file.string());
+  if (it == files.end()) it = files.emplace(file.string(), ConfigNode::load_file(file)).first;
+  // Walk the keys with fresh handles: assigning one node handle to another would rewrite the
+  // cached file's content (the YAML library's node assignment), not move the handle.
+  std::optional<ConfigNode> node(it->second);
   std::string path = f["path"].string(), key;
   std::istringstream ks(path);
   while (std::getline(ks, key, '.')) {
-    if (!node.is_map() || !node.has(key)) f["path"].fail("a path of keys in " + file.string() + " (no '" + key + "' in '" + path + "')");
-    node = node[key];
+    if (!node->is_map() || !node->has(key)) f["path"].fail("a path of keys in " + file.string() + " (no '" + key + "' in '" + path + "')");
+    ConfigNode next = (*node)[key];
+    node.reset();
+    node.emplace(next);
   }
-  return {node, u};
+  return {*node, u};
 }
 
 BlockDiagram::Op read_function_op(const ConfigNode& op) {
