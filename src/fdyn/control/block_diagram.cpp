@@ -501,19 +501,7 @@ class BlockDiagramBuilder {
     const bool over = ov_ && ov_->has(b.name);
     const ConfigNode rn = over ? (*ov_)[b.name] : bn;
     if (over) rn.expect_keys({"waypoints", "closed"});
-    for (const auto& e : rn["waypoints"].items(2)) {
-      if (!e.is_map()) e.fail("a waypoint {north:, east:, speed:, height:, nacelle:}");
-      e.expect_keys({"north", "east", "speed", "height", "nacelle"});
-      RouteWaypoint w;
-      w.n = e["north"].number(Dim::length);
-      w.e = e["east"].number(Dim::length);
-      if (auto v = e.get("speed")) w.speed = v->non_negative(Dim::velocity);
-      if (auto v = e.get("height")) w.height = v->number(Dim::length);
-      if (auto v = e.get("nacelle")) w.nacelle = v->in_range(0.0, 0.5 * kPi, Dim::angle);
-      if (!r->route.waypoints.empty() && r->route.waypoints.back().n == w.n && r->route.waypoints.back().e == w.e)
-        e.fail("a waypoint different from the previous one (a leg of zero length)");
-      r->route.waypoints.push_back(w);
-    }
+    r->route.waypoints = read_route_waypoints(rn["waypoints"]);
     r->route.closed = rn.boolean_or("closed", over ? bn.boolean_or("closed", false) : false);
     r->route.switch_bank = bn["switch_bank"].in_range(deg2rad(1.0), deg2rad(60.0), Dim::angle);
     r->settle_time = bn.has("settle_time") ? bn["settle_time"].non_negative(Dim::time) : 0.0;

@@ -5,6 +5,24 @@
 
 namespace fdyn {
 
+std::vector<RouteWaypoint> read_route_waypoints(const ConfigNode& list) {
+  std::vector<RouteWaypoint> out;
+  for (const auto& e : list.items(2)) {
+    if (!e.is_map()) e.fail("a waypoint {north:, east:, speed:, height:, nacelle:}");
+    e.expect_keys({"north", "east", "speed", "height", "nacelle"});
+    RouteWaypoint w;
+    w.n = e["north"].number(Dim::length);
+    w.e = e["east"].number(Dim::length);
+    if (auto v = e.get("speed")) w.speed = v->non_negative(Dim::velocity);
+    if (auto v = e.get("height")) w.height = v->number(Dim::length);
+    if (auto v = e.get("nacelle")) w.nacelle = v->in_range(0.0, 0.5 * std::numbers::pi, Dim::angle);
+    if (!out.empty() && out.back().n == w.n && out.back().e == w.e)
+      e.fail("a waypoint different from the previous one (a leg of zero length)");
+    out.push_back(w);
+  }
+  return out;
+}
+
 namespace {
 double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 

@@ -12,6 +12,8 @@
 #include <optional>
 #include <vector>
 
+#include "fdyn/io/config.hpp"
+
 namespace fdyn {
 
 struct RouteWaypoint {
@@ -43,6 +45,11 @@ struct RouteStep {
 //! One sample of route following at position (n, e) [m], airspeed V [m/s] and time t [s];
 //! `s.leg` must be >= 0. Advances s to the next leg when the turn anticipation point is passed.
 RouteStep route_step(const Route& r, double n, double e, double V, double t, RouteState& s);
+
+//! Reads a list of at least two waypoints `[{north:, east:, speed:, height:, nacelle:}, ...]`
+//! (lengths, speed, nacelle angle 0..90 deg with units); a waypoint equal to the one before (a leg
+//! of zero length) is refused with the field named.
+std::vector<RouteWaypoint> read_route_waypoints(const ConfigNode& list);
 
 //! Course command [rad]: the leg course plus atan(k * cross-track), k [rad/m].
 double route_course_command(const RouteStep& st, double k_cross_track);

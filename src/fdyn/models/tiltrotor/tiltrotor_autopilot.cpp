@@ -319,18 +319,7 @@ AutopilotCommands read_autopilot_commands(const ConfigNode& n) {
       c.segments.push_back(g);
     }
   }
-  if (auto r = n.get("route")) {
-    for (const auto& e : r->items(2)) {
-      e.expect_keys({"north", "east", "speed", "height", "nacelle"});
-      AutopilotWaypoint w;
-      w.n = e["north"].number(Dim::length);
-      w.e = e["east"].number(Dim::length);
-      if (auto v = e.get("speed")) w.speed = v->non_negative(Dim::velocity);
-      if (auto v = e.get("height")) w.height = v->number(Dim::length);
-      if (auto v = e.get("nacelle")) w.nacelle = v->in_range(0.0, 0.5 * kPi, Dim::angle);
-      c.route.waypoints.push_back(w);
-    }
-  }
+  if (auto r = n.get("route")) c.route.waypoints = read_route_waypoints(*r);
   c.route.closed = n.boolean_or("route_closed", false);
   for (const auto& s : c.segments)
     if (s.route && c.route.waypoints.empty()) n.fail("a route: for a segment with route: true");
