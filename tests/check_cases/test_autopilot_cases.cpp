@@ -177,7 +177,7 @@ double expect_power_near_trim(const CaseRun& c, const Steady& s, double tol = 0.
 TEST(AutopilotCase5, HoverHoldsPositionThenClimbs) {
   const CaseRun& c = run_case("tiltrotor_case5_hover_climb_extended.yaml");
   expect_all_metrics_pass(c);
-  // Hover with position hold: within 0.5 m of the initial point (x_g, z_g) = (0, 0) [issue limit].
+  // Hover with position hold: within 0.5 m of the initial point (x_g, z_g) = (0, 0) [paper limit].
   const auto t = c.h.column("t"), x = c.h.column("x_g"), z = c.h.column("z_g"), y = c.h.column("y_g");
   double e = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i)
@@ -202,10 +202,10 @@ TEST(AutopilotCase3, SteadyLeftTurnsAtCommandedBank) {
   struct W { double bank_deg, from, to; };
   for (const W w : {W{-8.0, 25.0, 59.0}, W{-12.0, 75.0, 109.0}, W{-15.0, 125.0, 159.0}}) {
     SCOPED_TRACE("bank " + std::to_string(w.bank_deg));
-    EXPECT_LT(max_abs_dev(c.h, "gamma", w.bank_deg, w.from, w.to), 0.5);   // issue: +-0.5 deg
-    EXPECT_LT(max_abs_dev(c.h, "y_g", 100.0, w.from, w.to), 3.0);          // issue: +-3 m
+    EXPECT_LT(max_abs_dev(c.h, "gamma", w.bank_deg, w.from, w.to), 0.5);   // paper: +-0.5 deg
+    EXPECT_LT(max_abs_dev(c.h, "y_g", 100.0, w.from, w.to), 3.0);          // paper: +-3 m
     // Heading rate over the window from the unwrapped yaw angle vs g tan(gamma)/V (mean of the
-    // measured bank and airspeed): within 2 % [issue].
+    // measured bank and airspeed): within 2 % [paper].
     const auto t = c.h.column("t"), psi = c.h.column("psi"), gam = c.h.column("gamma"), V = c.h.column("V");
     double unwrapped = 0.0, prev = 0.0, p0 = 0.0, t0 = 0.0, t1 = 0.0, kin = 0.0;
     int n = 0;
@@ -232,7 +232,7 @@ TEST(AutopilotCase3, SteadyLeftTurnsAtCommandedBank) {
 TEST(AutopilotCase1, ConversionsHoldHeight) {
   const CaseRun& c = run_case("tiltrotor_case1_conversion_extended.yaml");
   expect_all_metrics_pass(c);
-  EXPECT_LT(max_abs_dev(c.h, "y_g", 100.0, 0.0, 280.0), 10.0);  // issue: +-10 m through the conversions
+  EXPECT_LT(max_abs_dev(c.h, "y_g", 100.0, 0.0, 280.0), 10.0);  // paper: +-10 m through the conversions
   // Conversion time ~ 90 s at 1 deg/s: delta below 1 deg from ~ 100 s, back above 89 deg by ~ 260 s.
   const auto t = c.h.column("t"), d = c.h.column("delta_nacelle");
   double t_air = -1, t_heli = -1;
@@ -273,7 +273,7 @@ TEST(AutopilotCase2, BoxRouteWithConversions) {
   const CaseRun& c = run_case("tiltrotor_case2_box_extended.yaml");
   expect_all_metrics_pass(c);
   // Cross-track from the positions and the box geometry (north 8 km, west 5 km), on each leg
-  // once 60 s have passed since the leg began (the turn onto it): within 15 m [issue].
+  // once 60 s have passed since the leg began (the turn onto it): within 15 m [paper].
   const auto t = c.h.column("t"), x = c.h.column("x_g"), z = c.h.column("z_g"), leg = c.h.column("leg");
   double leg_start = 0.0, prev_leg = -2.0, worst = 0.0;
   int checked = 0;
