@@ -241,3 +241,36 @@ TEST(ControlBlocks, BadInputNamesTheFieldAndWhatWasExpected) {
   expect_error(kHead + "  - {name: a, type: constant, value: 1}\ncommands:\n  c: 1\n", "unknown field",
                "c: {nav: {waypoints: []}}");
 }
+
+// The runner evaluates only the vehicle's standard outputs for a diagram that reads nothing else
+// (Controller::reads_standard_outputs_only); a diagram that reads a further output needs them all.
+TEST(ControlBlocks, StandardOutputsOnlyWhenNothingElseIsRead) {
+  class WithNacelle final : public Vehicle {
+   public:
+    std::string type() const override { return "probe"; }
+    std::string name() const override { return "probe"; }
+    const std::vector<Signal>& states() const override { return st_; }
+    const std::vector<Signal>& inputs() const override { return in_; }
+    const std::vector<Signal>& outputs() const override { return out_; }
+    Vec initial_state(const InitialCondition&, const Environment&) const override { return Vec::Zero(1); }
+    Vec default_input() const override { return Vec::Zero(2); }
+    void derivatives(double, const Vec&, const Vec&, const Environment&, Vec& xd) const override { xd = Vec::Zero(1); }
+    void output(double, const Vec&, const Vec&, const Environment&, Vec& y) const override {
+      y = Vec::Zero(kStandardOutputCount + 1);
+    }
+
+   private:
+    std::vector<Signal> st_{{"x", "1"}}, in_{{"u0", "1"}, {"u1", "1"}};
+    std::vector<Signal> out_ = [] {
+      std::vector<Signal> o = standard_output_signals();
+      o.push_back({"delta", "deg", "nacelle angle"});
+      return o;
+    }();
+  };
+  static const WithNacelle v;
+  const auto load = [](const std::string& blocks) {
+    return load_block_diagram(ConfigNode::parse_string(kHead + blocks, "c.yaml"), v, std::nullopt);
+  };
+  EXPECT_TRUE(load("  - {name: a, type: gain, input: theta, k: 2}\n")->reads_standard_outputs_only());
+  EXPECT_FALSE(load("  - {name: a, type: gain, input: delta, k: 2}\n")->reads_standard_outputs_only());
+}

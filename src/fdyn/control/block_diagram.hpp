@@ -40,6 +40,13 @@ class BlockDiagram final : public Controller {
   void update(double t, const Vec& x, const Vec& y, Vec& z, Vec& u) const override;
   const std::vector<Signal>& outputs() const override { return logged_signals_; }
   void output(double t, const Vec& z, Vec& y) const override;
+  //! True when the diagram reads no vehicle output beyond the standard ones (the first
+  //! kStandardOutputCount): the runner then evaluates only those at each sample.
+  bool reads_standard_outputs_only() const override {
+    for (const auto& src : vehicle_sources_)
+      if (src.second >= kStandardOutputCount) return false;
+    return true;
+  }
 
   const std::string& name() const { return name_; }
   //! Index of a named signal (-1 if none) and its value in a state z.
