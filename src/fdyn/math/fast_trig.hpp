@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "fdyn/math/types.hpp"
+#include "fdyn/math/atan_table.hpp"
 
 namespace fdyn {
 
@@ -14,16 +15,6 @@ namespace fdyn {
 //! (truncation < |z'|^13/13 < 2e-17), evaluated by Estrin's scheme (short dependency chain).
 //! atan2(0, 0) = 0.
 inline double atan2_fast(double y, double x) {
-  // atan(k/8), k = 0..8 (exact decimal expansions of the doubles nearest to the true values).
-  static constexpr double kAtanEighths[9] = {0.0,
-                                             0.12435499454676144,
-                                             0.24497866312686414,
-                                             0.35877067027057225,
-                                             0.4636476090008061,
-                                             0.5585993153435624,
-                                             0.6435011087932844,
-                                             0.7188299996216245,
-                                             0.7853981633974483};
   const double ax = std::abs(x), ay = std::abs(y);
   const bool swap = ay > ax;
   const double num = swap ? ax : ay, den = swap ? ay : ax;

@@ -14,6 +14,7 @@
 #endif
 
 #include "fdyn/math/types.hpp"
+#include "fdyn/math/atan_table.hpp"
 
 namespace fdyn::simd {
 
@@ -55,15 +56,6 @@ inline vd sqrt(vd v) {
 //! atan2 of each lane with exactly the operations of fdyn::atan2_fast (math/fast_trig.hpp), so the
 //! result is bit-identical to it (unit test).
 inline vd atan2_fast(vd y, vd x) {
-  static constexpr double kAtanEighths[9] = {0.0,
-                                             0.12435499454676144,
-                                             0.24497866312686414,
-                                             0.35877067027057225,
-                                             0.4636476090008061,
-                                             0.5585993153435624,
-                                             0.6435011087932844,
-                                             0.7188299996216245,
-                                             0.7853981633974483};
   const vd ax = abs(x), ay = abs(y);
   const vm swap = ay > ax;
   const vd num = select(swap, ax, ay), den = select(swap, ay, ax);

@@ -15,6 +15,8 @@
 #include <cstring>
 #include <numbers>
 
+#include "fdyn/math/atan_table.hpp"
+
 #if defined(__AVX2__)
 #include <immintrin.h>
 #elif defined(__SSE2__)
@@ -148,15 +150,6 @@ template <int N>
 inline typename V<N>::d atan2_fast(typename V<N>::d y, typename V<N>::d x) {
   using vd = typename V<N>::d;
   using vm = typename V<N>::m;
-  static constexpr double kAtanEighths[9] = {0.0,
-                                             0.12435499454676144,
-                                             0.24497866312686414,
-                                             0.35877067027057225,
-                                             0.4636476090008061,
-                                             0.5585993153435624,
-                                             0.6435011087932844,
-                                             0.7188299996216245,
-                                             0.7853981633974483};
   const vd ax = abs<N>(x), ay = abs<N>(y);
   const vm swap = ay > ax;
   const vd num = select<N>(swap, ax, ay), den = select<N>(swap, ay, ax);
