@@ -123,6 +123,13 @@ TEST(RotorUnit, FastAtan2MatchesLibm) {
       EXPECT_NEAR(rotor_detail::atan2_fast(y, x), std::atan2(y, x), 1e-15) << y << " " << x;
     }
   EXPECT_EQ(rotor_detail::atan2_fast(0.0, 0.0), 0.0);
+  // Non-finite input (a diverged state inside an integrator stage) gives NaN, never an index
+  // outside the eighths table: scalar and two-lane forms.
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(std::isnan(rotor_detail::atan2_fast(nan, 1.0)));
+  EXPECT_TRUE(std::isnan(rotor_detail::atan2_fast(inf, inf)));
+  const simd::vd nv = simd::atan2_fast(simd::vd{nan, inf}, simd::vd{1.0, -inf});
+  EXPECT_TRUE(std::isnan(nv[0]) && std::isnan(nv[1]));
 }
 
 // The two-lane forms used by the vectorised element loop (math/simd.hpp, SectionLookup::eval_grid)

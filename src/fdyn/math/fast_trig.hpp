@@ -20,7 +20,8 @@ inline double atan2_fast(double y, double x) {
   const double num = swap ? ax : ay, den = swap ? ay : ax;
   if (den == 0.0) return 0.0;
   const double z = num / den;  // [0, 1]
-  const int k = static_cast<int>(z * 8.0 + 0.5);
+  const double kz = z * 8.0 + 0.5;
+  const int k = kz >= 0.0 && kz < 9.0 ? static_cast<int>(kz) : 0;  // NaN/inf input: index 0, result NaN
   const double c = 0.125 * k;
   const double zp = (z - c) / (1.0 + z * c);
   const double w = zp * zp, w2 = w * w;

@@ -62,7 +62,8 @@ inline vd atan2_fast(vd y, vd x) {
   const vm zero = den == splat(0.0);
   const vd z = num / select(zero, splat(1.0), den);  // [0, 1]; 0 where den = 0 (then num = 0 too)
   const vd kz = z * 8.0 + 0.5;
-  const int k0 = static_cast<int>(kz[0]), k1 = static_cast<int>(kz[1]);
+  const auto index = [](double v) { return v >= 0.0 && v < 9.0 ? static_cast<int>(v) : 0; };  // NaN: 0
+  const int k0 = index(kz[0]), k1 = index(kz[1]);
   const vd c = vd{0.125 * k0, 0.125 * k1};
   const vd zp = (z - c) / (1.0 + z * c);
   const vd w = zp * zp, w2 = w * w;

@@ -156,7 +156,9 @@ inline typename V<N>::d atan2_fast(typename V<N>::d y, typename V<N>::d x) {
   const vm zero = den == 0.0;
   const vd z = num / select<N>(zero, splat<N>(1.0), den);  // [0, 1]; 0 where den = 0 (then num = 0 too)
   int k[N];
-  const vd kd = trunc_index<N>(z * 8.0 + 0.5, k);
+  vd kz = z * 8.0 + 0.5;
+  kz = select<N>((kz >= 0.0) & (kz < 9.0), kz, splat<N>(0.0));  // NaN/inf input: index 0, result NaN
+  const vd kd = trunc_index<N>(kz, k);
   const vd c = 0.125 * kd;
   const vd zp = (z - c) / (1.0 + z * c);
   const vd w = zp * zp, w2 = w * w;

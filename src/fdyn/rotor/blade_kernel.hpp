@@ -7,6 +7,8 @@
 //! scalar order and sum in element order, so they are bit-identical (unit test). Plain data only
 //! here: the AVX2 translation unit includes nothing that could give it an inline function of
 //! external linkage.
+#include <numbers>
+
 #include "fdyn/math/simd_level.hpp"
 
 namespace fdyn::rotor_detail {
@@ -24,6 +26,11 @@ struct ElementArrays {
 
 //! The airfoil grid of SectionLookup: cl, cd interleaved at kGridCells + 1 nodes over [-pi, pi].
 inline constexpr int kGridCells = 1440;  //!< 360 deg / 0.25 deg
+//! Largest |angle| [rad] that the section lookups wrap by repeated 2 pi steps (bit-compatible with
+//! the angles of normal states). Larger angles occur (the small-angle theory's UP/UT near reverse
+//! flow, a diverged flap state through the pitch-flap coupling): those are reduced by
+//! std::remainder in one step instead of looping; a non-finite angle gives NaN.
+inline constexpr double kWrapLimit = 64.0 * std::numbers::pi;
 
 //! One blade's terms that do not depend on the element (see RotorModel::blade_loads).
 struct BladeKernelInput {

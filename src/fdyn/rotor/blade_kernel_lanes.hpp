@@ -19,6 +19,11 @@ inline void grid_lookup(const double* grid, typename simd_lanes::V<N>::d alpha, 
   constexpr double kPi = std::numbers::pi;
   constexpr double kStep = 2.0 * kPi / kGridCells;
   vd a = alpha;
+  for (int l = 0; l < N; ++l)
+    if (!(a[l] <= kWrapLimit && a[l] >= -kWrapLimit)) {  // huge or non-finite: one remainder, no loop
+      a[l] = __builtin_remainder(a[l], 2.0 * kPi);  // a libm call: no inline code from <cmath> here
+      if (a[l] >= kPi) a[l] -= 2.0 * kPi;
+    }
   while (sl::any<N>(a >= kPi)) a = sl::select<N>(a >= kPi, a - 2.0 * kPi, a);
   while (sl::any<N>(a < -kPi)) a = sl::select<N>(a < -kPi, a + 2.0 * kPi, a);
   const vd u = (a + kPi) * (1.0 / kStep);

@@ -16,12 +16,7 @@ namespace fdyn::rotor_detail {
 
 using fdyn::atan2_fast;  // math/fast_trig.hpp
 
-//! Largest |angle| [rad] that wrap_pi() wraps by repeated 2 pi steps (bit-compatible with the earlier
-//! form for the angles of normal states). Larger angles occur (the small-angle theory's UP/UT near
-//! reverse flow, a diverged flap state through the pitch-flap coupling): those are reduced by
-//! std::remainder in one step instead of looping; a non-finite angle gives NaN.
-inline constexpr double kWrapLimit = 64.0 * kPi;
-
+// kWrapLimit: rotor/blade_kernel.hpp.
 //! Wraps an angle [rad] into [-pi, pi) by adding multiples of 2 pi; NaN for inf or NaN.
 inline double wrap_pi(double a) {
   if (!(std::abs(a) <= kWrapLimit)) {
