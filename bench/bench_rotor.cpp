@@ -1,6 +1,6 @@
 //! Rotor evaluation throughput: rotor evaluations/s and blade-element evaluations/s for each inflow
 //! model and both load forms (shipped paper-000 rotor, NACA 23012 table, forward flight mu ~ 0.15).
-//! Budget (issue 3): a tiltrotor (2 rotors x 3 blades) >= 255x real time in individual-blade mode,
+//! Budget: a tiltrotor (2 rotors x 3 blades) >= 255x real time in individual-blade mode,
 //! i.e. ~25 million blade-element evaluations per second on one core.
 #include "fdyn/build_info.hpp"
 #include <benchmark/benchmark.h>

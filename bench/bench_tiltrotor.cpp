@@ -3,7 +3,7 @@
 // fidelity and step policy. Individual blades: RK4 5 ms, the scenarios' policy (2 steps per 10 ms
 // controller period, 15.7 steps per revolution at 80 rad/s; accuracy: bench_tiltrotor_steps and the
 // step-convergence test of the autopilot cases), and RK4 at 36 steps per revolution (2.18 ms, the
-// fine reference); revolution average: RK4 at 10 ms. Target (issue 4): >= 255x real time with
+// fine reference); revolution average: RK4 at 10 ms. Target: >= 255x real time with
 // individual blades.
 #include "fdyn/build_info.hpp"
 #include <benchmark/benchmark.h>

@@ -4,7 +4,7 @@
 #   eq. (40): delta_coll = K_H W_H(s) dH
 # with sensors (42), actuators (41), an integrator with clamping anti-windup, and K_H scheduled
 # on airspeed by a 1-D table. Every gain below is a placeholder of the right sign/order of
-# magnitude only: the tiltrotor autopilot must be designed from its linearization (issue 5).
+# magnitude only: the tiltrotor autopilot must be designed from its linearization.
 type: block_diagram
 name: example_speed_height
 rate: 100 Hz                       # assumed controller frame rate

@@ -1,4 +1,4 @@
-// Bad input, one case per class and per loader (issue 8): vehicle files of each type, rotor,
+// Bad input, one case per class and per loader: vehicle files of each type, rotor,
 // airfoil table, scenario, control system and study. Each starts from a shipped, valid file (the
 // whole data/ tree is copied to a temporary folder so relative references keep working), breaks
 // it in one way, and expects one InputError naming the file and the field.

@@ -1,4 +1,4 @@
-// Output safety and determinism of `fdyn run` / `fdyn batch` (issue 8):
+// Output safety and determinism of `fdyn run` / `fdyn batch`:
 //  - an interrupted run (SIGINT) exits 130 and leaves no file under a final name;
 //  - the same input gives bit-identical outputs, serial or in a parallel batch.
 #include "fdyn/test_paths.hpp"

@@ -1,4 +1,4 @@
-//! Regression check cases for `fdyn rotor` (issue 3): the shipped rotor's hover and forward-flight
+//! Regression check cases for `fdyn rotor`: the shipped rotor's hover and forward-flight
 //! sweeps are run through the CLI and compared with stored reference output (tests/check_cases/rotor_*.json,
 //! written by the same commands; see tests/check_cases/rotor_check_cases.md to regenerate them after an
 //! intended model change). These guard against unintended changes; they are not physics truth — the

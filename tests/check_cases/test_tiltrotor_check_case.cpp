@@ -7,12 +7,12 @@
 // (README.md, "Benchmark"): they must not change results. Physics is tested
 // independently in tests/physics/test_tiltrotor.cpp.
 // The reference: the exact refactors (fast angle wrap, reuse of the mounting pose, dJ/dt skipped at
-// rest, ...) were checked bit-identical against the code before the optimisations (main at
-// d5b6cf6). The stored file was then rewritten once after the wing's induced-angle solve became a
+// rest, ...) were checked bit-identical against the code before the optimisations. The stored file was
+// then rewritten once after the wing's induced-angle solve became a
 // converged secant iteration (the old fixed 5 chord iterations were not converged on the stalled,
-// rotor-washed wing strips in hover): vs d5b6cf6 the hover trim power moved by 1.3e-7 relative and
+// rotor-washed wing strips in hover): against the fixed iterations the hover trim power moved by 1.3e-7 relative and
 // the controls by < 1e-5 deg, the 130/220 km/h trims by < 1e-10; after 5 s of free flight the pitch
-// attitude differs by 5e-5 deg. Rewritten again (branch trim2) after the intended model change
+// attitude differs by 5e-5 deg. Rewritten again after the intended model change
 // of the rotor wake at the wing to the skewed cylinder from the disk plane (aero/loads.hpp
 // RotorWash::disk_normal_b): the hover and 220 km/h airplane trims are unchanged (the wake there
 // runs along the shaft), the 130 km/h helicopter trim power moved from 185.3 to 152.0 kW.

@@ -1,7 +1,7 @@
 //! Closed-loop linear analysis of the tiltrotor autopilot (control/autopilot_analysis.*) at the
 //! design points (control/autopilot_design_points.*): linearized aircraft (revolution-average
 //! rotors) + Pade sensors (eq. 42) + the linearized law + actuators (eq. 41).
-//! Truth: closed-loop stability = all eigenvalues in the left half-plane; design goals (issue 5)
+//! Truth: closed-loop stability = all eigenvalues in the left half-plane; design goals
 //! gain margin >= 6 dB and phase margin >= 45 deg for every loop broken at an actuator input.
 #include "fdyn/build_info.hpp"
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-//! Rotor physics against independent truth (issue 3). Each test states its reference and tolerance.
+//! Rotor physics against independent truth. Each test states its reference and tolerance.
 #include "fdyn/build_info.hpp"
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ RotorInput hover_input(double collective, double omega) {
 // With a root cutout r0 (needed: near r = 0 the inflow angle lambda/r is not small) the same integrals
 // give CT = sigma a/2 [theta (1 - r0^3)/3 - lambda (1 - r0^2)/2], CQ = lambda CT + sigma cd0/8 (1 - r0^4).
 // Untwisted, linear lift, uniform inflow, no tip loss, small-angle blade elements, negligible coning
-// (heavy blades). Tolerance 0.1 % (issue 3).
+// (heavy blades). Tolerance 0.1 %.
 TEST(RotorPhysics, HoverClosedFormBEM) {
   RotorParams p = simple_rotor(0.0, 2000.0, 0.01);
   p.root_cutout = 0.5;  // r0 = 0.1 R
@@ -220,7 +220,7 @@ TEST(RotorPhysics, FlapReferenceReproducesTextbookWhenLinearized) {
   }
 }
 
-// Model vs. the exact periodic reference: a0, a1, b1 within 2 % (issue 3) at mu = 0.1, 0.2, 0.3, for
+// Model vs. the exact periodic reference: a0, a1, b1 within 2 % at mu = 0.1, 0.2, 0.3, for
 // both load forms (revolution average: first-harmonic balance, reference K = 1; individual blades: full
 // periodic response, reference K = 6). Also: a0, a1 within 2 % of the textbook form at every mu, and b1
 // within 2 % of the textbook form at small mu (0.1), where the flap angles are small.
@@ -308,7 +308,7 @@ TEST(RotorPhysics, FlapFrequencyWithHingeOffset) {
 }
 
 // Reference: the two load forms discretize the same blade model; in steady flight the revolution mean
-// of the instantaneous individual-blade loads equals the per-revolution average to <= 0.5 % (issue 3).
+// of the instantaneous individual-blade loads equals the per-revolution average to <= 0.5 %.
 // Shipped rotor (NACA 23012 table, exact elements), forward flight mu ~ 0.15 and hover.
 TEST(RotorPhysics, IndividualBladesMatchRevolutionAverage) {
   const RotorModel ship = RotorModel::load(kData + "rotors/paper000_rotor.yaml");

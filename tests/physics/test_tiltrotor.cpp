@@ -85,7 +85,7 @@ TEST(TiltrotorTrim, HoverIsSymmetricAndPowerMatchesMomentumTheory) {
   const auto r = trim_tiltrotor(v, env, s);
   ASSERT_TRUE(r.converged) << r.message << " residual " << r.residual;
   EXPECT_LE(r.residual, 1e-8);
-  // Symmetric: zero lateral controls and bank in still air (issue 4: within 1e-6).
+  // Symmetric: zero lateral controls and bank in still air (within 1e-6).
   EXPECT_NEAR(r.u(tr::kDiffCollective), 0.0, 1e-6);
   EXPECT_NEAR(r.u(tr::kDiffCyclic), 0.0, 1e-6);
   EXPECT_NEAR(rad2deg(RigidBodyState::from(r.x.data()).euler().gamma), 0.0, 1e-6);

@@ -1,4 +1,4 @@
-//! Robustness of the tiltrotor trim (issue 4, branch trim2): helicopter-mode level flight at the
+//! Robustness of the tiltrotor trim: helicopter-mode level flight at the
 //! speeds that used to fail, the classical power bucket, and the trim map's classification (every
 //! cell converged or a named limit, no bare solver failure).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# Script tests of the results tools (issue 7): the HTML report rendered in headless Chromium,
+# Script tests of the results tools: the HTML report rendered in headless Chromium,
 # `fdyn plot` (matplotlib figures) and `fdyn index`. Included by the top CMakeLists.txt.
 set(_fx ${PROJECT_SOURCE_DIR}/tests/fixtures/report)
 set(_work ${PROJECT_BINARY_DIR}/test_report)
