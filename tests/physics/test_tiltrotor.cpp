@@ -40,7 +40,7 @@ TEST(TiltrotorModel, LoadsThroughTheRegistryAndEvaluatesIndividualBlades) {
 
 // The cheap standard_output (used when the controllers read only the standard columns) gives the
 // same first kStandardOutputCount columns as the full output, bit for bit, in a wind.
-TEST(TiltrotorModel, StandardOutputEqualsTheFullOutputsStandardColumns) {
+TEST(TiltrotorModel, CheapOutputsEqualTheFullOutputsColumns) {
   const VehiclePtr v = load_vehicle(kFile);
   Environment env;
   env.wind_g = Vec3(3.0, -1.0, 4.0);
@@ -51,7 +51,9 @@ TEST(TiltrotorModel, StandardOutputEqualsTheFullOutputsStandardColumns) {
   v->output(1.0, x, v->default_input(), env, y_full);
   v->standard_output(1.0, x, v->default_input(), env, y_std);
   ASSERT_EQ(y_std.size(), y_full.size());
-  for (int i = 0; i < kStandardOutputCount; ++i) EXPECT_EQ(y_std(i), y_full(i)) << v->outputs()[i].name;
+  ASSERT_GE(v->cheap_output_count(), kStandardOutputCount);
+  EXPECT_EQ(v->outputs()[kStandardOutputCount].name, "delta_nacelle");
+  for (int i = 0; i < v->cheap_output_count(); ++i) EXPECT_EQ(y_std(i), y_full(i)) << v->outputs()[i].name;
 }
 
 TEST(TiltrotorModel, MassPropertiesFollowTheNacelles) {

@@ -242,9 +242,9 @@ TEST(ControlBlocks, BadInputNamesTheFieldAndWhatWasExpected) {
                "c: {nav: {waypoints: []}}");
 }
 
-// The runner evaluates only the vehicle's standard outputs for a diagram that reads nothing else
-// (Controller::reads_standard_outputs_only); a diagram that reads a further output needs them all.
-TEST(ControlBlocks, StandardOutputsOnlyWhenNothingElseIsRead) {
+// A diagram declares the leading output columns it reads (Controller::output_columns_read): the
+// runner evaluates only the vehicle's cheap outputs when they cover them.
+TEST(ControlBlocks, DeclaresTheOutputColumnsItReads) {
   class WithNacelle final : public Vehicle {
    public:
     std::string type() const override { return "probe"; }
@@ -271,6 +271,11 @@ TEST(ControlBlocks, StandardOutputsOnlyWhenNothingElseIsRead) {
   const auto load = [](const std::string& blocks) {
     return load_block_diagram(ConfigNode::parse_string(kHead + blocks, "c.yaml"), v, std::nullopt);
   };
-  EXPECT_TRUE(load("  - {name: a, type: gain, input: theta, k: 2}\n")->reads_standard_outputs_only());
-  EXPECT_FALSE(load("  - {name: a, type: gain, input: delta, k: 2}\n")->reads_standard_outputs_only());
+  const int theta = v.output_index("theta");
+  EXPECT_EQ(load("  - {name: a, type: gain, input: theta, k: 2}\n")->output_columns_read(), theta + 1);
+  EXPECT_EQ(load("  - {name: a, type: gain, input: delta, k: 2}\n")->output_columns_read(), kStandardOutputCount + 1);
+  EXPECT_EQ(load("  - {name: a, type: gain, input: delta, k: 2}\n"
+                 "  - {name: b, type: gain, input: V, k: 2}\n")->output_columns_read(), kStandardOutputCount + 1);
+  EXPECT_LE(theta + 1, v.cheap_output_count());                 // served by the cheap outputs
+  EXPECT_GT(kStandardOutputCount + 1, v.cheap_output_count());  // needs the full outputs
 }

@@ -22,6 +22,7 @@
 //! object itself is immutable and update() does not allocate.
 #include <memory>
 #include <optional>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -40,12 +41,12 @@ class BlockDiagram final : public Controller {
   void update(double t, const Vec& x, const Vec& y, Vec& z, Vec& u) const override;
   const std::vector<Signal>& outputs() const override { return logged_signals_; }
   void output(double t, const Vec& z, Vec& y) const override;
-  //! True when the diagram reads no vehicle output beyond the standard ones (the first
-  //! kStandardOutputCount): the runner then evaluates only those at each sample.
-  bool reads_standard_outputs_only() const override {
-    for (const auto& src : vehicle_sources_)
-      if (src.second >= kStandardOutputCount) return false;
-    return true;
+  //! One past the highest vehicle output column the diagram reads (the runner evaluates the
+  //! full outputs at a sample only when the vehicle's cheap ones do not cover it).
+  int output_columns_read() const override {
+    int n = 0;
+    for (const auto& src : vehicle_sources_) n = std::max(n, src.second + 1);
+    return n;
   }
 
   const std::string& name() const { return name_; }

@@ -120,7 +120,7 @@ bool Stepper::advance_to(double t1) {
     for (std::size_t c = 0; c < controllers_.size(); ++c)
       if (next_sample_[c] <= t_ + tol) {
         due = true;
-        full = full || !controllers_[c]->reads_standard_outputs_only();
+        full = full || controllers_[c]->output_columns_read() > v.cheap_output_count();
       }
     if (due) {
       if (full) v.output(t_, x_, u_, env_, y_);

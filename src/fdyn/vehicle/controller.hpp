@@ -24,9 +24,10 @@ class Controller {
   //! Vehicle::outputs), updates z in place and writes the full input vector u (on entry u holds
   //! the previous inputs, so a controller may set only some of them).
   virtual void update(double t, const Vec& x, const Vec& y, Vec& z, Vec& u) const = 0;
-  //! True when update() reads only the standard output columns of y (the first
-  //! kStandardOutputCount): the runner then gets them by Vehicle::standard_output.
-  virtual bool reads_standard_outputs_only() const { return false; }
+  //! How many leading columns of y update() reads (kAllOutputColumns: any). When the vehicle's
+  //! cheap outputs cover them (Vehicle::cheap_output_count), the runner gets y by
+  //! Vehicle::standard_output instead of the full Vehicle::output.
+  virtual int output_columns_read() const { return kAllOutputColumns; }
   //! Extra history columns (commands, mode, errors) computed from z.
   virtual const std::vector<Signal>& outputs() const = 0;
   virtual void output(double t, const Vec& z, Vec& y) const = 0;

@@ -13,6 +13,7 @@ int find(const std::vector<Signal>& v, const std::string& n) {
 int Vehicle::input_index(const std::string& n) const { return find(inputs(), n); }
 int Vehicle::state_index(const std::string& n) const { return find(states(), n); }
 int Vehicle::output_index(const std::string& n) const { return find(outputs(), n); }
+int Vehicle::cheap_output_count() const { return kStandardOutputCount; }
 
 const std::vector<Signal>& standard_output_signals() {
   static const std::vector<Signal> s = {

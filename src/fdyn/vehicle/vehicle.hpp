@@ -7,6 +7,7 @@
 //!
 //! Units: states and inputs are SI (angles in rad). Outputs are in display units (angles in
 //! deg) and their first columns are the standard ones (see standard_output_signals()).
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -53,13 +54,17 @@ class Vehicle {
   virtual void derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& xdot) const = 0;
   //! y = h(t, x, u, env), sized outputs().size().
   virtual void output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const = 0;
-  //! Like output(), but only the first kStandardOutputCount entries of y are required to be
-  //! current (the rest may be stale). For controllers that read only the standard columns
-  //! (Controller::reads_standard_outputs_only); vehicles whose full outputs need a costly
-  //! evaluation (the tiltrotor's rotors and airframe) override it with the cheap part alone.
+  //! Like output(), but only the first cheap_output_count() entries of y are required to be
+  //! current (the rest may be stale). For controllers that read no column beyond them
+  //! (Controller::output_columns_read); vehicles whose full outputs need a costly evaluation
+  //! (the tiltrotor's rotors and airframe) override it with the cheap part alone.
   virtual void standard_output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const {
     output(t, x, u, env, y);
   }
+  //! How many leading output columns standard_output() keeps current: at least the standard
+  //! ones (kStandardOutputCount); a vehicle may add columns that cost no model evaluation
+  //! (e.g. a state shown in display units).
+  virtual int cheap_output_count() const;
 
   //! Puts the state back on its manifold after a step (e.g. normalises a quaternion).
   virtual void normalize(Vec& /*x*/) const {}
@@ -80,6 +85,8 @@ using VehiclePtr = std::shared_ptr<const Vehicle>;
 //! omega_z [deg/s].
 const std::vector<Signal>& standard_output_signals();
 inline constexpr int kStandardOutputCount = 16;
+//! Controller::output_columns_read of a controller that may read any output column.
+inline constexpr int kAllOutputColumns = std::numeric_limits<int>::max();
 //! Fills the 16 standard outputs from a rigid-body-like state.
 void standard_outputs(const Vec3& r_g, const Vec3& v_b, const EulerAngles& e, const Vec3& omega_b,
                       const Vec3& v_air_b, double* y);

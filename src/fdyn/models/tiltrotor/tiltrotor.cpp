@@ -345,22 +345,25 @@ void TiltrotorVehicle::derivatives(double t, const Vec& x, const Vec& u, const E
   evaluate(t, x, u, env, e, xdot.data());
 }
 
-void TiltrotorVehicle::standard_output(double t, const Vec& x, const Vec& /*u*/, const Environment& env, Vec& y) const {
+void TiltrotorVehicle::standard_output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const {
   const RigidBodyState s = RigidBodyState::from(x.data());
   const Vec3 v_air_b = s.v_b - s.C_bg() * env.wind_at(t, s.r_g);
   y.resize(static_cast<Eigen::Index>(outputs_.size()));
   standard_outputs(s.r_g, s.v_b, s.euler(), s.omega_b, v_air_b, y.data());
+  // The nacelle angle (a state) and its command (an input), which the paper's law reads.
+  y(kStandardOutputCount) = rad2deg(x(tr::kDelta));
+  y(kStandardOutputCount + 1) = rad2deg(u(tr::kNacelleCmd));
 }
+
+int TiltrotorVehicle::cheap_output_count() const { return kStandardOutputCount + 2; }
 
 void TiltrotorVehicle::output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const {
   TiltrotorEval e;
   evaluate(t, x, u, env, e, nullptr);
-  standard_output(t, x, u, env, y);  // sizes y, fills the 16 standard columns
-  double* o = y.data() + kStandardOutputCount;
+  standard_output(t, x, u, env, y);  // sizes y, fills the standard columns and the nacelle's two
+  double* o = y.data() + cheap_output_count();
   auto clampu = [&](int i) { return std::clamp(u(i), p_.input_range[i][0], p_.input_range[i][1]); };
   constexpr double kRpm = 60.0 / (2.0 * kPi);
-  *o++ = rad2deg(e.delta);
-  *o++ = rad2deg(u(tr::kNacelleCmd));
   for (int i = tr::kCollective; i <= tr::kRudder; ++i) *o++ = rad2deg(clampu(i));
   *o++ = rad2deg(e.collective[0]);
   *o++ = rad2deg(e.collective[1]);

@@ -118,6 +118,8 @@ class TiltrotorVehicle final : public Vehicle {
   void output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const override;
   //! The 16 standard columns from the rigid-body state and the wind alone (no rotor/airframe evaluation).
   void standard_output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const override;
+  //! The standard columns, the nacelle angle and its command.
+  int cheap_output_count() const override;
   void normalize(Vec& x) const override;
   std::optional<std::string> check_state(double t, const Vec& x) const override;
 

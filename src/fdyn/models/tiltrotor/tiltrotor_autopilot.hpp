@@ -134,7 +134,7 @@ class TiltrotorAutopilot final : public Controller {
   Vec initial_state(double t0, const Vec& x0, const Vec& y0, const Vec& u0) const override;
   void update(double t, const Vec& x, const Vec& y, Vec& z, Vec& u) const override;
   //! The law measures from the state and the standard airspeed/sideslip columns (autopilot_measure).
-  bool reads_standard_outputs_only() const override { return true; }
+  int output_columns_read() const override { return kStandardOutputCount; }
   const std::vector<Signal>& outputs() const override { return outputs_; }
   void output(double t, const Vec& z, Vec& y) const override;
   const AutopilotParams& params() const { return p_; }

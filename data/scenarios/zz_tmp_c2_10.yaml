@@ -1,0 +1,41 @@
+# Paper 000, flight case 2: the rectangular route ("box") with the conversions on its legs, at
+# 220 km/h and 100 m: leg 1 (north, 8 km) converts helicopter -> airplane, leg 2 (west, 5 km) in
+# airplane mode, leg 3 (south, 8 km) converts back airplane -> helicopter, leg 4 (east, 5 km) in
+# helicopter mode. Left turns at up to 20 deg bank (R = V^2/(g tan 20) = 1.05 km), started
+# R tan(45 deg) before each corner. Initial state: helicopter-mode trim at 220 km/h.
+name: tiltrotor_case2_box
+description: "Paper 000 case 2: rectangular route with conversions on its legs, 220 km/h, 100 m"
+vehicle: ../vehicles/tiltrotor_paper000.yaml
+duration: 450 s
+output_rate: 10
+integrator: {method: rk4, step: 0.01}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
+initial:
+  position_g: [0, 100, 0]
+  # 220 km/h is beyond the elevator-at-0 trim (it needs 10.3 deg of the 10 deg cyclic): the trim holds
+  # 1 deg of elevator (eq. 34 acts in every mode; the cyclic then trims at 8.9 deg, 157 kW).
+  trim: {speed: 220 km/h, nacelle: 90 deg, height: 100 m, elevator: 1 deg}
+# The paper's law (eqs. 33-42) as a block diagram; the commands are its command signals.
+controller: ../controllers/tiltrotor_paper_law.yaml
+commands:
+  V_cmd: 220 km/h
+  H_cmd: 100 m
+  lat_mode: {segments: [{at: 5 s, value: 2}]}     # 2 = route
+  route_on: {segments: [{at: 5 s, value: 1}]}
+  nav:                                            # the route block's waypoints [m]; nacelle applies from that waypoint on
+    waypoints:
+      - {north: 0, east: 0, nacelle: 0 deg}          # leg 1: convert to airplane mode
+      - {north: 8000, east: 0}                       # leg 2
+      - {north: 8000, east: -5000, nacelle: 90 deg}  # leg 3: convert back to helicopter mode
+      - {north: 0, east: -5000}                      # leg 4
+      - {north: 0, east: 0}
+metrics:
+  - {name: cross_track_legs, of: xtrack_leg, stat: max_abs, limit: {max: 15}}
+  - {name: cross_track_leg1, of: xtrack, stat: max_abs, from: 10, to: 100, limit: {max: 15}}
+  - {name: height_error, of: H_err, stat: max_abs, limit: {max: 10}}
+  - {name: speed_error, of: V_err, stat: max_abs, limit: {max: 5}}
+  - {name: bank_max, of: gamma, stat: max_abs}
+  - {name: legs_flown, of: leg, stat: max, limit: {min: 3}}
+  - {name: airplane_mode_reached, of: ap_mode, stat: max, limit: {min: 2}}
+  - {name: delta_final, of: delta_nacelle, stat: final, limit: {min: 89.5}}
+  - {name: peak_power, of: power_total, stat: max, limit: {max: 800}}
+  - {name: saturation_time, of: sat_time, stat: final}
