@@ -37,7 +37,9 @@ run_fdyn() {  # prints "simulated_seconds wall_seconds" of the five cases togeth
   local sim=0 t0 t1 s
   t0=$(now)
   for c in "${cases[@]}"; do
-    "$fdyn" run -q "$repo/data/scenarios/$c.yaml" -o "$work/$c" >/dev/null
+    # Exit 5 (a metric outside its stated limit) is a result of the case, not a failed run.
+    "$fdyn" run -q "$repo/data/scenarios/$c.yaml" -o "$work/$c" >/dev/null || [[ $? == 5 ]] \
+      || { echo "vs_jsbsim: fdyn run $c failed" >&2; exit 1; }
   done
   t1=$(now)
   for c in "${cases[@]}"; do
@@ -56,7 +58,7 @@ run_jsb() {  # prints "simulated_seconds wall_seconds"
 }
 
 report() {
-  echo "fdyn (five tiltrotor cases, individual blades, RK4 5 ms) vs JSBSim (AH-1S script), whole processes"
+  echo "fdyn (five tiltrotor cases, individual blades) vs JSBSim (AH-1S script), whole processes"
   echo "machine: $(uname -sm), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
   echo "commit:  $(git -C "$repo" rev-parse --short HEAD)$(git -C "$repo" diff --quiet HEAD -- src apps data 2>/dev/null || echo ' (modified)'), $(date -u '+%Y-%m-%d %H:%M UTC')"
   echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -85,6 +87,16 @@ print("fdyn RTF:   " + s(1, ".1f"))
 print("JSBSim RTF: " + s(3, ".1f"))
 print("ratio fdyn/JSBSim: " + s(4, ".3f"))
 print(f"simulated per pair: fdyn {r[-1][5]:g} s (five cases), JSBSim {r[-1][6]:g} s")'
+  # The cases' integrator as run (summary.json: method, simulated time / steps).
+  python3 - "$work" "${cases[@]}" <<'PY'
+import json, sys
+work, cases = sys.argv[1], sys.argv[2:]
+pol = []
+for c in cases:
+    s = json.load(open(f"{work}/{c}/summary.json"))
+    pol.append(f"{s['integrator']} {1000 * s['simulated_time_s'] / s['steps']:.3g} ms")
+print("fdyn integrator: " + ", ".join(sorted(set(pol))) + f" ({sum(json.load(open(f'{work}/{c}/summary.json'))['derivative_evaluations'] for c in cases)} derivative evaluations per pair)")
+PY
   echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 }
 
