@@ -7,6 +7,7 @@
 #include "fdyn/models/registry.hpp"
 #include "fdyn/output/output.hpp"
 #include "fdyn/sim/scenario.hpp"
+#include "fdyn/io/overrides.hpp"
 #include "fdyn/sim/study.hpp"
 #include "progress.hpp"
 #include "results_commands.hpp"
@@ -23,12 +24,16 @@ struct RunOptions {
   std::string file;
   std::string out;
   bool quiet = false, force = false;
+  std::vector<std::string> settings;  //!< --set FIELD=VALUE, in the order given
 };
 }  // namespace
 
-int run_file(const std::string& file, const std::string& out_folder, bool quiet, bool progress, bool force) {
-  RunOptions o{file, out_folder, quiet, force};
-  const ConfigNode root = ConfigNode::load_file(o.file);
+int run_file(const std::string& file, const std::string& out_folder, bool quiet, bool progress, bool force,
+             const std::vector<std::string>& settings) {
+  RunOptions o{file, out_folder, quiet, force, settings};
+  Overrides ov;
+  for (const auto& st : o.settings) ov.push_back(parse_setting(st, "--set"));
+  const ConfigNode root = load_with_overrides(o.file, ov, "--set");
   const std::filesystem::path out_dir =
       o.out.empty() ? std::filesystem::path("out") / std::filesystem::path(o.file).stem() : std::filesystem::path(o.out);
   if (root.has("study")) {
@@ -85,7 +90,8 @@ int run_file(const std::string& file, const std::string& out_folder, bool quiet,
     std::cerr << "fdyn: interrupted at t = " << r.t_final << " s; no result files written (" << out_dir << " unchanged)\n";
     return kInterrupted;
   }
-  const nlohmann::json summary = run_summary(s, r);
+  nlohmann::json summary = run_summary(s, r);
+  if (!o.settings.empty()) summary["settings"] = o.settings;  // --set: what differs from the file
   write_run_files(out, s, r, summary);
   const auto files = out.commit();
   if (!o.quiet) {
@@ -118,16 +124,21 @@ void register_run(CLI::App& app, Action& action) {
   cmd->add_option("--out,-o", opts->out, "output folder (default: out/<file stem>)")->check(kNonEmptyPath);
   cmd->add_flag("--quiet,-q", opts->quiet, "no progress or summary on stderr");
   cmd->add_flag("--force", opts->force, "write into a non-empty output folder that fdyn did not create");
+  cmd->add_option("--set", opts->settings,
+                  "FIELD=VALUE: change a field of the file before it is read, by its dotted path "
+                  "(e.g. integrator.step=0.002, duration=20s, initial.position_g=[0,500,0]); repeatable")
+      ->allow_extra_args(false);
   cmd->footer(
       "Writes DIR/history.csv (columns 'name (unit)') and DIR/summary.json.\n"
       "Examples:\n"
       "  fdyn run data/scenarios/sphere_drop.yaml --out out/sphere_drop\n"
       "  fdyn run data/studies/high_alpha.yaml\n"
+      "  fdyn run data/scenarios/tiltrotor_case5_hover_climb.yaml --set integrator.step=0.0025\n"
       "Exit codes: 0 ok, 2 bad input, 3 numerical failure (divergence), 4 I/O error, 5 a metric outside its stated limit, 130 interrupted.");
   cmd->callback([opts, &action] {
     action = [opts] {
       install_interrupt_handlers();
-      return run_file(opts->file, opts->out, opts->quiet, true, opts->force);
+      return run_file(opts->file, opts->out, opts->quiet, true, opts->force, opts->settings);
     };
   });
 }

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <string>
+#include <vector>
 
 #include "fdyn/output/output.hpp"
 #include "fdyn/sim/scenario.hpp"
@@ -14,7 +16,8 @@ nlohmann::json run_summary(const Scenario& s, const RunResult& r);
 //! Runs one scenario or study file into `out` (default out/<stem>): what `fdyn run` does.
 //! Returns the exit code; throws InputError / NumericalError as the run does. Thread-safe.
 //! `force` allows a non-empty output folder that is not an fdyn one (`--force`).
-int run_file(const std::string& file, const std::string& out, bool quiet, bool progress, bool force = false);
+int run_file(const std::string& file, const std::string& out, bool quiet, bool progress, bool force = false,
+             const std::vector<std::string>& settings = {});
 //! SIGINT/SIGTERM stop runs at their next output instant (nothing is written for them).
 void install_interrupt_handlers();
 //! The flag the handlers set (the command line's only process-wide state); every long command

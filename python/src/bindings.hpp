@@ -19,6 +19,7 @@
 
 #include "fdyn/analysis/modes.hpp"
 #include "fdyn/io/errors.hpp"
+#include "fdyn/io/overrides.hpp"
 #include "fdyn/output/output.hpp"
 #include "fdyn/analysis/trim_spec.hpp"
 #include "fdyn/sim/scenario.hpp"
@@ -34,8 +35,8 @@ namespace fdyn::py_binding {
 //! naming `where` for anything else.
 YAML::Node to_yaml(const py::handle& v, const std::string& where);
 
-//! Overrides {"dotted.field.path": value} of a scenario file, in the order given.
-using Overrides = std::vector<std::pair<std::string, YAML::Node>>;
+//! Overrides {"dotted.field.path": value} of a scenario file, in the order given (io/overrides.hpp).
+using fdyn::Overrides;
 Overrides read_overrides(const py::object& o);
 //! A scenario file with its overrides applied (a study file is refused: InputError).
 Scenario load_scenario_file(const std::filesystem::path& file, const Overrides& ov);

@@ -3,57 +3,6 @@
 
 namespace fdyn::py_binding {
 
-namespace {
-// Sets `value` at the dotted `path` ("initial.position_g", "metrics.0.max") of a parsed file.
-// YAML::Node has reference semantics: the copy shares the tree that ConfigNode holds.
-void apply_override(const ConfigNode& root, const std::string& path, const YAML::Node& value) {
-  YAML::Node cur = root.raw();
-  std::size_t start = 0;
-  std::string done;
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (key.empty()) throw InputError(root.file().string() + ": overrides: '" + path + "' is not a dotted field path");
-    const bool last = dot == std::string::npos;
-    if (cur.IsSequence()) {
-      char* end = nullptr;
-      const long idx = std::strtol(key.c_str(), &end, 10);
-      if (!end || *end != '\0' || idx < 0 || static_cast<std::size_t>(idx) >= cur.size())
-        throw InputError(root.file().string() + ": overrides: field '" + done + "' is a list of " +
-                         std::to_string(cur.size()) + " items; expected an index in 0.." +
-                         std::to_string(static_cast<long>(cur.size()) - 1) + ", got '" + key + "'");
-      if (last) {
-        cur[static_cast<std::size_t>(idx)] = value;
-        return;
-      }
-      YAML::Node next = cur[static_cast<std::size_t>(idx)];
-      cur.reset(next);
-    } else {
-      if (!cur.IsMap() && !cur.IsNull())
-        throw InputError(root.file().string() + ": overrides: field '" + done + "' is a value, not a mapping; cannot set '" +
-                         path + "'");
-      if (last) {
-        cur[key] = value;
-        return;
-      }
-      if (!cur[key] || cur[key].IsNull()) cur[key] = YAML::Node(YAML::NodeType::Map);
-      YAML::Node next = cur[key];
-      cur.reset(next);
-    }
-    done += (done.empty() ? "" : ".") + key;
-    start = dot + 1;
-  }
-}
-
-ConfigNode load_with_overrides(const std::filesystem::path& file, const Overrides& ov) {
-  ConfigNode root = ConfigNode::load_file(file);
-  for (const auto& [k, v] : ov) apply_override(root, k, v);
-  return root;
-}
-
-}  // namespace
-
-
 YAML::Node to_yaml(const py::handle& v, const std::string& where) {
   if (v.is_none()) return YAML::Node(YAML::NodeType::Null);
   if (py::isinstance<py::bool_>(v)) return YAML::Node(v.cast<bool>() ? "true" : "false");
