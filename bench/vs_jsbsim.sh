@@ -12,6 +12,9 @@
 # repository, by its own build.sh, into JSBSIM_BUILD (default: a folder under the temp dir). fdyn
 # is taken from BUILD_DIR (default build/; build it first with scripts/build.sh).
 #
+# FDYN_SET="FIELD=VALUE ..." runs the cases with those settings (`fdyn run --set`), e.g.
+# FDYN_SET="integrator.step=0.01" for the step-policy trade-off (bench/step_policy.py).
+#
 # Usage: bench/vs_jsbsim.sh [PAIRS (default 5)] [OUTPUT_FILE (also written, e.g. bench/results/vs_jsbsim.txt)]
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,13 +36,15 @@ jsb_script=scripts/ah1s_flight_test.xml
 jsb_sim=$(sed -n 's/.*<run[^>]*end="\([0-9.]*\)".*/\1/p' "$anchor/$jsb_script" | head -1)
 
 now() { echo "$EPOCHREALTIME"; }
+settings=()
+for kv in ${FDYN_SET:-}; do settings+=(--set "$kv"); done
 run_fdyn() {  # prints "simulated_seconds wall_seconds" of the five cases together
   local sim=0 t0 t1 s
   t0=$(now)
   for c in "${cases[@]}"; do
     # Exit 5 (a metric outside its stated limit) is a result of the case, not a failed run.
-    "$fdyn" run -q "$repo/data/scenarios/$c.yaml" -o "$work/$c" >/dev/null || [[ $? == 5 ]] \
-      || { echo "vs_jsbsim: fdyn run $c failed" >&2; exit 1; }
+    "$fdyn" run -q "$repo/data/scenarios/$c.yaml" -o "$work/$c" "${settings[@]}" >/dev/null 2>"$work/err" || [[ $? == 5 ]] \
+      || { cat "$work/err" >&2; echo "vs_jsbsim: fdyn run $c failed" >&2; exit 1; }
   done
   t1=$(now)
   for c in "${cases[@]}"; do
@@ -87,15 +92,26 @@ print("fdyn RTF:   " + s(1, ".1f"))
 print("JSBSim RTF: " + s(3, ".1f"))
 print("ratio fdyn/JSBSim: " + s(4, ".3f"))
 print(f"simulated per pair: fdyn {r[-1][5]:g} s (five cases), JSBSim {r[-1][6]:g} s")'
-  # The cases' integrator as run (summary.json: method, simulated time / steps).
+  # The cases' integrator as run (summary.json: method, simulated time / steps), and the wall time
+  # per derivative evaluation (whole processes) against the time that would match JSBSim's RTF.
+  printf '%s\n' "${rows[@]}" >"$work/rows"
   python3 - "$work" "${cases[@]}" <<'PY'
-import json, sys
+import json, statistics, sys
 work, cases = sys.argv[1], sys.argv[2:]
-pol = []
+r = [list(map(float, l.split())) for l in open(f"{work}/rows") if l.strip()]
+pol, evals, sim, settings = [], 0, 0.0, []
 for c in cases:
     s = json.load(open(f"{work}/{c}/summary.json"))
     pol.append(f"{s['integrator']} {1000 * s['simulated_time_s'] / s['steps']:.3g} ms")
-print("fdyn integrator: " + ", ".join(sorted(set(pol))) + f" ({sum(json.load(open(f'{work}/{c}/summary.json'))['derivative_evaluations'] for c in cases)} derivative evaluations per pair)")
+    evals += s["derivative_evaluations"]
+    sim += s["simulated_time_s"]
+    settings = s.get("settings", [])
+print("fdyn integrator: " + ", ".join(sorted(set(pol))) + (" (--set " + " ".join(settings) + ")" if settings else ""))
+wall = statistics.median(x[0] for x in r)
+jrtf = statistics.median(x[3] for x in r)
+print(f"derivative evaluations: {evals} per pair = {evals / sim:.0f} per simulated second")
+print(f"fdyn wall time per evaluation (whole processes, median): {1e6 * wall / evals:.2f} us;"
+      f" at JSBSim's median RTF: {1e6 * sim / jrtf / evals:.2f} us")
 PY
   echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 }

@@ -69,7 +69,9 @@ TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
   lk.build(*af);
   ASSERT_TRUE(lk.all_exact());
   const bool have_avx2 = rotor_detail::simd_level_available(SimdLevel::avx2);
-  if (have_avx2) EXPECT_NE(rotor_detail::blade_kernel(SimdLevel::avx2), &rotor_detail::blade_kernel_baseline);
+  if (have_avx2) {
+    EXPECT_NE(rotor_detail::blade_kernel(SimdLevel::avx2), &rotor_detail::blade_kernel_baseline);
+  }
   std::mt19937_64 g(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int compared_avx2 = 0;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "fdyn/io/errors.hpp"
+#include "fdyn/math/fast_trig.hpp"
 #include "fdyn/rotor/rotor.hpp"
 #include "fdyn/rotor/section_lookup.hpp"
 #include "../support/test_util.hpp"
@@ -130,6 +131,36 @@ TEST(RotorUnit, FastAtan2MatchesLibm) {
   EXPECT_TRUE(std::isnan(rotor_detail::atan2_fast(inf, inf)));
   const simd::vd nv = simd::atan2_fast(simd::vd{nan, inf}, simd::vd{1.0, -inf});
   EXPECT_TRUE(std::isnan(nv[0]) && std::isnan(nv[1]));
+}
+
+// Reference: libm's std::sin/std::cos (within 1 ulp). sincos_small (the blade flap angle's sine and
+// cosine) must agree to 2 ulp over its series range |a| <= 1/4 and equal them exactly outside.
+TEST(RotorUnit, SmallAngleSinCosMatchesLibm) {
+  std::mt19937_64 g(3);
+  std::uniform_real_distribution<double> u(-0.25, 0.25);
+  double worst_s = 0.0, worst_c = 0.0;  // [ulp]
+  for (int i = 0; i < 200000; ++i) {
+    const double a = i < 1000 ? u(g) * 1e-6 : u(g);
+    double s, c;
+    sincos_small(a, s, c);
+    const double rs = std::sin(a), rc = std::cos(a);
+    if (rs != 0.0) worst_s = std::max(worst_s, std::abs(s - rs) / (std::nextafter(std::abs(rs), 1.0) - std::abs(rs)));
+    worst_c = std::max(worst_c, std::abs(c - rc) / (std::nextafter(rc, 2.0) - rc));
+  }
+  EXPECT_LE(worst_s, 2.0);
+  EXPECT_LE(worst_c, 2.0);
+  for (double a : {0.2500001, -0.3, 1.0, -2.5, 100.0}) {
+    double s, c;
+    sincos_small(a, s, c);
+    EXPECT_EQ(s, std::sin(a)) << a;
+    EXPECT_EQ(c, std::cos(a)) << a;
+  }
+  double s, c;
+  sincos_small(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+  sincos_small(std::numeric_limits<double>::quiet_NaN(), s, c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
 // The two-lane forms used by the vectorised element loop (math/simd.hpp, SectionLookup::eval_grid)

@@ -36,6 +36,14 @@ void RigidBodyState::to(double* x) const {
 
 void rigid_body_derivatives(const double* x, const MassProperties& mp, const Vec3& F_b, const Vec3& M_b,
                             double g, double* xdot) {
+  const Vec3 w(x[10], x[11], x[12]);
+  const Vec3 Iw = mp.inertia * w;
+  const Vec3 wdot = mp.inertia.ldlt().solve(M_b - w.cross(Iw) - mp.inertia_rate * w);
+  rigid_body_kinematics(x, F_b / mp.mass, wdot, g, xdot);
+}
+
+void rigid_body_kinematics(const double* x, const Vec3& specific_force_b, const Vec3& omega_dot_b, double g,
+                           double* xdot) {
   const Vec3 v(x[3], x[4], x[5]);
   const Quat q_raw(x[6], x[7], x[8], x[9]);
   const double qn2 = q_raw.squaredNorm();
@@ -44,9 +52,8 @@ void rigid_body_derivatives(const double* x, const MassProperties& mp, const Vec
   const Mat3 C_gb = q.toRotationMatrix();
   // Gravity in body axes from the DCM: g_b = C_bg (0, -g, 0)  (digest: -g(sin t, cos t cos g, -cos t sin g)).
   const Vec3 g_b = C_gb.transpose() * Vec3(0.0, -g, 0.0);
-  const Vec3 vdot = F_b / mp.mass + g_b - w.cross(v);
-  const Vec3 Iw = mp.inertia * w;
-  const Vec3 wdot = mp.inertia.ldlt().solve(M_b - w.cross(Iw) - mp.inertia_rate * w);
+  const Vec3 vdot = specific_force_b + g_b - w.cross(v);
+  const Vec3& wdot = omega_dot_b;
   const Vec3 rdot = C_gb * v;
   const Eigen::Vector4d qd = quat_derivative(q, w);
   // Norm-restoring term (Baumgarte): drives |q| back to 1 without changing the rotation.

@@ -54,6 +54,10 @@ struct RigidBodyState {
 //! `g` is the local gravity magnitude [m/s^2]. Writes 13 numbers to xdot.
 void rigid_body_derivatives(const double* x, const MassProperties& mp, const Vec3& F_b, const Vec3& M_b,
                             double g, double* xdot);
+//! The same from accelerations already solved for (e.g. together with coupled rotor states):
+//! specific force F/m [m/s^2] and angular acceleration [rad/s^2], body axes, gravity excluded.
+void rigid_body_kinematics(const double* x, const Vec3& specific_force_b, const Vec3& omega_dot_b, double g,
+                           double* xdot);
 
 //! Names and units of the 13 state elements.
 const std::array<std::pair<const char*, const char*>, rb::kSize>& rigid_body_state_names();

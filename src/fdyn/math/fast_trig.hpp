@@ -33,4 +33,25 @@ inline double atan2_fast(double y, double x) {
   return y < 0.0 ? -a : a;
 }
 
+//! sin(a) and cos(a) for the small angles of the inner loops (blade flap angles): for |a| <= 1/4 rad
+//! their Taylor series to a^13 and a^14 (truncation < 1e-21 relative) by Horner's scheme, within
+//! 2 ulp of std::sin/std::cos (unit test over [-1/4, 1/4]); outside, std::sin and std::cos.
+inline void sincos_small(double a, double& s, double& c) {
+  constexpr double kSmall = 0.25;
+  if (!(std::abs(a) <= kSmall)) {  // (NaN included)
+    s = std::sin(a);
+    c = std::cos(a);
+    return;
+  }
+  const double w = a * a;
+  s = a + a * w *
+              (-1.0 / 6.0 +
+               w * (1.0 / 120.0 +
+                    w * (-1.0 / 5040.0 + w * (1.0 / 362880.0 + w * (-1.0 / 39916800.0 + w * (1.0 / 6227020800.0))))));
+  c = 1.0 + w * (-0.5 + w * (1.0 / 24.0 +
+                             w * (-1.0 / 720.0 +
+                                  w * (1.0 / 40320.0 + w * (-1.0 / 3628800.0 + w * (1.0 / 479001600.0 +
+                                                                                    w * (-1.0 / 87178291200.0)))))));
+}
+
 }  // namespace fdyn

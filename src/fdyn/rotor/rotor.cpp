@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "fdyn/io/errors.hpp"
+#include "fdyn/math/fast_trig.hpp"
 #include "fdyn/math/rotation.hpp"
 #include "fdyn/rotor/section_lookup.hpp"
 #include "fdyn/io/table_reader.hpp"
@@ -400,8 +401,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       BladeTrig tr;
       tr.cp = ca * blade_cos_[k] - sa * blade_sin_[k];
       tr.sp = sa * blade_cos_[k] + ca * blade_sin_[k];
-      tr.cb = std::cos(x.beta[k]);
-      tr.sb = std::sin(x.beta[k]);
+      sincos_small(x.beta[k], tr.sb, tr.cb);
       if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, accel_sums, *accel);
       BladeResult br{};
       blade_loads(in, tr, x.beta[k], x.beta_dot[k], fld, br);
@@ -437,8 +437,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       BladeTrig& tr = trs[j];
       tr.cp = cp;
       tr.sp = sp;
-      tr.cb = std::cos(beta);
-      tr.sb = std::sin(beta);
+      sincos_small(beta, tr.sb, tr.cb);
       blade_loads(in, tr, beta, bdot, fld, brs[j]);
       evals += n_el_;
       const double Q = flap_accel(tr, beta, brs[j], Gs[j]);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "fdyn/math/fast_trig.hpp"
 #include "fdyn/math/simd_lanes.hpp"
 
 namespace fdyn {
@@ -75,7 +76,9 @@ void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in
     for (int k = 0; k < N; ++k) {
       const double cp = ca * blade_cos_[k] - sa * blade_sin_[k];
       const double sp = sa * blade_cos_[k] + ca * blade_sin_[k];
-      accel_blade(cp, sp, std::cos(x.beta[k]), std::sin(x.beta[k]), k, sums, r);
+      double sb, cb;
+      sincos_small(x.beta[k], sb, cb);  // as RotorModel::evaluate
+      accel_blade(cp, sp, cb, sb, k, sums, r);
     }
   } else {
     const int Np = p_.options.n_azimuth;
@@ -83,7 +86,9 @@ void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in
     auto station = [&](int j) {
       const double cp = station_cos_[j], sp = station_sin_[j];
       const double beta = x.beta[0] + x.beta[1] * cp + x.beta[2] * sp;
-      return accel_station(cp, sp, std::cos(beta), std::sin(beta));
+      double sb, cb;
+      sincos_small(beta, sb, cb);
+      return accel_station(cp, sp, cb, sb);
     };
     for (int j = 0; j < Np; ++j) {
       const AccelStation st = station(j);

@@ -330,7 +330,8 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     for (int i = 0; i < 2; ++i) p_.rotor[i]->pack(rsdot[i], xdot + tr::kRotorStart + i * n_rotor_);
 
   if (!xdot) return;
-  rigid_body_derivatives(x.data(), e.mp, e.force_b, e.moment_b, g, xdot);
+  // The accelerations solved with the rotors (the coupling solve, or J's own without it).
+  rigid_body_kinematics(x.data(), e.specific_force_b, e.omega_dot_b, g, xdot);
   xdot[tr::kDelta] = e.delta_dot;
   xdot[tr::kOmega] = e.omega_dot;
   // Conditional integration (anti-windup): hold the integral while the torque is limited.
