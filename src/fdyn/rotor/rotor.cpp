@@ -30,6 +30,18 @@ constexpr double kRhoSeaLevel = 1.225;
 // Quadrature points used for the blade mass integrals and the solidity integral (Simpson).
 constexpr int kMassIntegralPoints = 2001;
 
+// sin and cos of the wake skew angle chi = atan2(mu, lambda) from vt = sqrt(mu^2 + lambda^2):
+// mu / vt and lambda / vt (chi = 0 when vt = 0, as atan2(0, 0)).
+void skew_sin_cos(double mu, double lam, double vt, double& s, double& c) {
+  if (vt > 0.0) {
+    s = mu / vt;
+    c = lam / vt;
+  } else {
+    s = 0.0;
+    c = 1.0;
+  }
+}
+
 void gauss_legendre(int n, double* x, double* w) {
   // Nodes/weights on [-1, 1] by Newton iteration on P_n (Golub-Welsch not needed for n <= 64).
   for (int i = 0; i < n; ++i) {
@@ -309,10 +321,11 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       l0 = x.inflow[0];
       fld.l0 = l0;
       const double lam = lambda_c + l0;
-      const double chi = std::atan2(mu, lam);  // wake skew angle (eq. 15), 0 in axial flow
-      const double sc = std::sin(chi);
+      // Wake skew angle chi = atan2(mu, lambda) (eq. 15), 0 in axial flow, by its sine and cosine.
+      double sc, cc;
+      skew_sin_cos(mu, lam, std::sqrt(mu * mu + lam * lam), sc, cc);
       // eq. 15; kx -> 0 as chi -> 0 (the limit of the formula), bounded for chi -> 180 deg.
-      const double kx = sc > 1e-6 ? std::clamp((4.0 / 3.0) * (1.0 - std::cos(chi) - 1.8 * mu * mu) / sc, -2.0, 2.0) : 0.0;
+      const double kx = sc > 1e-6 ? std::clamp((4.0 / 3.0) * (1.0 - cc - 1.8 * mu * mu) / sc, -2.0, 2.0) : 0.0;
       const double ky = -2.0 * mu;
       fld.lc = l0 * (kx * c0 - ky * s0);
       fld.ls = l0 * (kx * s0 + ky * c0);
@@ -327,9 +340,9 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       const double vt = std::sqrt(mu * mu + lam * lam);
       const double k_tip = o.tip_loss ? tip_loss_induced_factor(2.0 * l0 * vt, N) : 1.0;
       paper_factor = 1.0 + (1.0 - wgt) * (k_tip - 1.0);
-      const double chi = std::atan2(mu, lam);
-      const double sc = std::sin(chi);
-      const double kx = sc > 1e-6 ? std::clamp((4.0 / 3.0) * (1.0 - std::cos(chi) - 1.8 * mu * mu) / sc, -2.0, 2.0) : 0.0;
+      double sc, cc;  // of the wake skew angle, as for drees
+      skew_sin_cos(mu, lam, vt, sc, cc);
+      const double kx = sc > 1e-6 ? std::clamp((4.0 / 3.0) * (1.0 - cc - 1.8 * mu * mu) / sc, -2.0, 2.0) : 0.0;
       const double ky = -2.0 * mu;
       fld.l0 = paper_factor * l0;
       fld.lc = paper_factor * wgt * l0 * (kx * c0 - ky * s0);
