@@ -75,7 +75,7 @@ int main() {
     double speed, delta;
   } conds[] = {{"hover", 0.0, 0.5 * kPi}, {"130 km/h helicopter", 130.0 * kKmh, 0.5 * kPi},
                {"220 km/h airplane", 220.0 * kKmh, 0.0}};
-  const int policies[] = {72, 36, 24, 18, 12, 9};
+  const int policies[] = {72, 36, 24, 18, 12, 9, 8};
   for (const Cond& c : conds) {
     TiltrotorTrimSpec s;
     s.airspeed = c.speed;

@@ -8,6 +8,7 @@ prints, per step, the largest change of a metric as a fraction of the magnitude 
 occurs in, the largest change of a metric without a limit, and the derivative evaluations per
 simulated second. Uses the Python module (build/python).
 
+Prints Markdown (docs/tiltrotor.md shows it: bench/update_docs.py).
 Usage: bench/step_policy.py [--steps 0.01 0.005] [--reference 0.002] [--threads 2] [--out FILE]
 """
 import argparse
@@ -53,8 +54,7 @@ def main():
 
     lines = []
     out = lines.append
-    out(f"RK4 step policy of the tiltrotor flight cases: every metric at each step against RK4 {1000 * a.reference:g} ms")
-    out(f"cases: {len(stems)} ({', '.join(stems)})")
+    out(f"Every metric of {len(stems)} flight cases ({', '.join(f'`{x}`' for x in stems)}) at each RK4 step against RK4 {1000 * a.reference:g} ms:")
     out("")
     out("| step | steps/rev at 80 rad/s | evaluations per simulated s | largest change / limit | in | largest change, metric without limit |")
     out("|---|---|---|---|---|---|")
@@ -72,13 +72,14 @@ def main():
                     if d / lim > worst:
                         worst, worst_at = d / lim, f"{s}: {k} ({m['value']:.4g} -> {r.metrics[k]['value']:.4g} {m.get('unit', '')})"
                     if d / lim > 0.002:
-                        detail.append(f"{1000 * h:g} ms  {s}: {k}  {m['value']:.6g} -> {r.metrics[k]['value']:.6g} {m.get('unit', '')}"
-                                      f"  ({100 * d / lim:.2f} % of the limit {lim:g})")
+                        detail.append(f"- {1000 * h:g} ms, {s}: {k} {m['value']:.6g} -> {r.metrics[k]['value']:.6g} {m.get('unit', '')}"
+                                      f" ({100 * d / lim:.2f} % of the limit {lim:g})")
                 elif d > free:
                     free, free_at = d, f"{s}: {k} {d:.3g} {m.get('unit', '')}"
         out(f"| {1000 * h:g} ms | {2 * 3.141592653589793 / (80 * h):.1f} | {evals / sim:.0f} | {100 * worst:.2f} % | {worst_at} | {free_at} |")
     out("")
-    out("changes above 0.2 % of a limit:")
+    out("Changes above 0.2 % of a limit:")
+    out("")
     lines.extend(detail or ["(none)"])
     text = "\n".join(lines) + "\n"
     sys.stdout.write(text)
