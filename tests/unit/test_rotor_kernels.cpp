@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "fdyn/build_info.hpp"
 #include "fdyn/rotor/blade_kernel.hpp"
@@ -50,6 +52,22 @@ BladeSums scalar_reference(const ElementArrays& A, int n, const rotor_detail::Se
   return r;
 }
 
+// A blade of n elements on 0.3..2.5 m (the padding repeats the last element with no chord); the
+// chord weight and the twist of element k from the functions, called in element order.
+template <class Chord, class Twist>
+ElementArrays blade_arrays(int n, Chord half_c_w, Twist twist) {
+  ElementArrays A{};
+  for (int k = 0; k < rotor_detail::kPaddedElements; ++k) {
+    const int j = std::min(k, n - 1);
+    A.r[k] = 0.3 + 2.2 * (j + 0.5) / n;
+    A.rho[k] = A.r[k] - 0.1;
+    A.rbar[k] = A.r[k] / 2.5;
+    A.half_c_w[k] = k < n ? half_c_w(k) : 0.0;
+    A.twist[k] = twist(k);
+  }
+  return A;
+}
+
 void expect_same(const BladeSums& a, const BladeSums& b, const char* what) {
   EXPECT_EQ(a.fn, b.fn) << what;
   EXPECT_EQ(a.ft, b.ft) << what;
@@ -77,15 +95,8 @@ TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
   int compared_avx2 = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     const int n = 2 + trial % 63;
-    ElementArrays A{};
-    for (int k = 0; k < rotor_detail::kPaddedElements; ++k) {
-      const int j = std::min(k, n - 1);
-      A.r[k] = 0.3 + 2.2 * (j + 0.5) / n;
-      A.rho[k] = A.r[k] - 0.1;
-      A.rbar[k] = A.r[k] / 2.5;
-      A.half_c_w[k] = k < n ? 0.02 * (1.0 + 0.3 * u(g)) : 0.0;
-      A.twist[k] = 0.3 * u(g);
-    }
+    const ElementArrays A =
+        blade_arrays(n, [&](int) { return 0.02 * (1.0 + 0.3 * u(g)); }, [&](int) { return 0.3 * u(g); });
     BladeKernelInput in{};
     in.T0 = 30.0 * u(g);
     in.T1 = trial % 4 == 0 ? -80.0 * std::abs(u(g)) : 80.0 * u(g);  // reverse flow on part of the blade
@@ -120,6 +131,43 @@ TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
   }
   if (!have_avx2) GTEST_SKIP() << "no AVX2 on this CPU: the baseline kernel was checked alone";
   EXPECT_EQ(compared_avx2, 3000);
+}
+
+// A huge blade angle (beyond kWrapLimit: reduced by one remainder) gives the scalar reference's
+// finite sums at both levels; a non-finite one gives NaN sums, never an index outside the grid.
+TEST(RotorKernels, HugeAndNonFiniteAngles) {
+  const AirfoilPtr af = load_airfoil(kData + "airfoils/naca23012.yaml");
+  rotor_detail::SectionLookup lk;
+  lk.build(*af);
+  ASSERT_TRUE(lk.all_exact());
+  const int n = 10;
+  const ElementArrays A = blade_arrays(n, [](int) { return 0.02; }, [](int k) { return -0.01 * k; });
+  BladeKernelInput in{};
+  in.T0 = 5.0;
+  in.T1 = 70.0;
+  in.P0 = 3.0;
+  in.cb = 1.0;
+  in.kind = 200.0;
+  in.rho_air = 1.2;
+  const bool have_avx2 = rotor_detail::simd_level_available(SimdLevel::avx2);
+  for (double theta : {1e12, -3e300, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    in.theta_b = theta;
+    const BladeSums ref = scalar_reference(A, n, lk, *af, in);
+    std::vector<BladeSums> got(1);
+    rotor_detail::blade_kernel_baseline(A, n, lk.grid_nodes(), in, got[0]);
+    if (have_avx2) {
+      got.emplace_back();
+      rotor_detail::blade_kernel(SimdLevel::avx2)(A, n, lk.grid_nodes(), in, got.back());
+    }
+    for (const BladeSums& b : got) {
+      if (std::isfinite(theta)) {
+        EXPECT_TRUE(std::isfinite(ref.fn)) << theta;
+        expect_same(b, ref, "huge angle");
+      } else {
+        EXPECT_TRUE(std::isnan(b.fn) && std::isnan(b.ft) && std::isnan(b.m_flap)) << theta;
+      }
+    }
+  }
 }
 
 // The whole rotor at both levels: the same derivatives and hub loads (==), both load forms, with

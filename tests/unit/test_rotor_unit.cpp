@@ -7,6 +7,7 @@
 
 #include "fdyn/io/errors.hpp"
 #include "fdyn/math/fast_trig.hpp"
+#include "fdyn/math/simd_lanes.hpp"
 #include "fdyn/rotor/rotor.hpp"
 #include "fdyn/rotor/section_lookup.hpp"
 #include "../support/test_util.hpp"
@@ -125,12 +126,10 @@ TEST(RotorUnit, FastAtan2MatchesLibm) {
     }
   EXPECT_EQ(rotor_detail::atan2_fast(0.0, 0.0), 0.0);
   // Non-finite input (a diverged state inside an integrator stage) gives NaN, never an index
-  // outside the eighths table: scalar and two-lane forms.
+  // outside the eighths table (the lane forms: LaneAtan2IsBitIdenticalToScalar).
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   EXPECT_TRUE(std::isnan(rotor_detail::atan2_fast(nan, 1.0)));
   EXPECT_TRUE(std::isnan(rotor_detail::atan2_fast(inf, inf)));
-  const simd::vd nv = simd::atan2_fast(simd::vd{nan, inf}, simd::vd{1.0, -inf});
-  EXPECT_TRUE(std::isnan(nv[0]) && std::isnan(nv[1]));
 }
 
 // Reference: libm's std::sin/std::cos (within 1 ulp). sincos_small (the blade flap angle's sine and
@@ -163,42 +162,41 @@ TEST(RotorUnit, SmallAngleSinCosMatchesLibm) {
   EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
-// The two-lane forms used by the vectorised element loop (math/simd.hpp, SectionLookup::eval_grid)
-// repeat the scalar operations lane by lane: bit-identical to atan2_fast and SectionLookup::eval
-// (reference: the scalar functions, themselves checked against libm and the airfoil above/below).
-TEST(RotorUnit, SimdElementHelpersAreBitIdenticalToScalar) {
-  std::mt19937_64 g(11);
+// The lane form of the element kernels (math/simd_lanes.hpp; two lanes here, the four-lane AVX2
+// copy through its kernel in RotorKernels.*) repeats the scalar atan2_fast lane by lane:
+// bit-identical to it (reference: the scalar function, itself checked against libm above), NaN for
+// a non-finite lane.
+template <int N>
+void expect_lane_atan2_is_scalar(std::mt19937_64& g) {
+  using vd = typename simd_lanes::V<N>::d;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int i = 0; i < 100000; ++i) {
-    const double y0 = u(g) * std::pow(10.0, 3.0 * u(g)), x0 = u(g) * std::pow(10.0, 3.0 * u(g));
-    const double y1 = i % 7 == 0 ? 0.0 : u(g), x1 = i % 5 == 0 ? 0.0 : -u(g);
-    const simd::vd a = simd::atan2_fast(simd::vd{y0, y1}, simd::vd{x0, x1});
-    ASSERT_EQ(a[0], atan2_fast(y0, x0)) << y0 << " " << x0;
-    ASSERT_EQ(a[1], atan2_fast(y1, x1)) << y1 << " " << x1;
+  for (int i = 0; i < 50000; ++i) {
+    vd y, x;
+    for (int l = 0; l < N; ++l) {
+      y[l] = (i + l) % 7 == 0 ? 0.0 : u(g) * std::pow(10.0, 3.0 * u(g));
+      x[l] = (i + l) % 5 == 0 ? 0.0 : u(g) * std::pow(10.0, 3.0 * u(g));
+    }
+    const vd a = simd_lanes::atan2_fast<N>(y, x);
+    for (int l = 0; l < N; ++l) ASSERT_EQ(a[l], atan2_fast(y[l], x[l])) << N << " lanes: " << y[l] << " " << x[l];
   }
-  const AirfoilPtr af = load_airfoil(kData + "airfoils/naca23012.yaml");
-  rotor_detail::SectionLookup lk;
-  lk.build(*af);
-  ASSERT_TRUE(lk.all_exact());
-  std::uniform_real_distribution<double> ua(-3.0 * kPi, 3.0 * kPi);
-  for (int i = 0; i < 20000; ++i) {
-    const double a0 = ua(g), a1 = i % 3 ? ua(g) : kPi;
-    simd::vd cl, cd;
-    lk.eval_grid(simd::vd{a0, a1}, cl, cd);
-    double c0, d0, c1, d1;
-    lk.eval(*af, a0, 0.0, c0, d0);
-    lk.eval(*af, a1, 0.0, c1, d1);
-    ASSERT_EQ(cl[0], c0);
-    ASSERT_EQ(cd[0], d0);
-    ASSERT_EQ(cl[1], c1);
-    ASSERT_EQ(cd[1], d1);
+  vd y, x;
+  for (int l = 0; l < N; ++l) {
+    y[l] = l % 2 ? std::numeric_limits<double>::infinity() : std::numeric_limits<double>::quiet_NaN();
+    x[l] = l % 2 ? -std::numeric_limits<double>::infinity() : 1.0;
   }
+  const vd a = simd_lanes::atan2_fast<N>(y, x);
+  for (int l = 0; l < N; ++l) EXPECT_TRUE(std::isnan(a[l])) << N << " lanes, lane " << l;
+}
+
+TEST(RotorUnit, LaneAtan2IsBitIdenticalToScalar) {
+  std::mt19937_64 g(11);
+  expect_lane_atan2_is_scalar<2>(g);
 }
 
 // Huge blade angles occur (the small-angle theory's UP/UT near reverse flow; a diverged flap state
 // through the pitch-flap coupling). Wrapping them by repeated 2 pi steps would take forever: beyond
 // kWrapLimit they are reduced by the exact remainder (reference: fmod of the same double 2 pi, to the
-// rounding of 2 pi times the number of turns), inf and NaN give NaN, in the scalar and two-lane forms;
+// rounding of 2 pi times the number of turns), inf and NaN give NaN;
 // within the limit the wrap is the repeated 2 pi step written out.
 TEST(RotorUnit, SectionLookupWrapsHugeAnglesAtOnce) {
   using rotor_detail::wrap_pi;
@@ -221,12 +219,8 @@ TEST(RotorUnit, SectionLookupWrapsHugeAnglesAtOnce) {
   double cl = 0.0, cd = 0.0, c1, d1;
   lk.eval(*af, std::numeric_limits<double>::infinity(), 0.0, cl, cd);
   EXPECT_TRUE(std::isnan(cl) && std::isnan(cd));
-  simd::vd vcl, vcd;
-  lk.eval_grid(simd::vd{std::numeric_limits<double>::quiet_NaN(), 1e12}, vcl, vcd);
-  EXPECT_TRUE(std::isnan(vcl[0]) && std::isnan(vcd[0]));
-  lk.eval(*af, 1e12, 0.0, c1, d1);
-  EXPECT_EQ(vcl[1], c1);
-  EXPECT_EQ(vcd[1], d1);
+  lk.eval(*af, 1e12, 0.0, c1, d1);  // the element kernels' lane form: RotorKernels.HugeAndNonFiniteAngles
+  EXPECT_TRUE(std::isfinite(c1) && std::isfinite(d1));
 }
 
 // Reference: the airfoil's own Airfoil::coefficients(). The inlined uniform-grid lookup must return the

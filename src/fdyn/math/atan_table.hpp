@@ -1,6 +1,6 @@
 #pragma once
-//! atan(k/8), k = 0..8: the table of the fast atan2 (math/fast_trig.hpp) and of its SIMD forms
-//! (math/simd.hpp, math/simd_lanes.hpp), which repeat its operations bit for bit. Data only (no
+//! atan(k/8), k = 0..8: the table of the fast atan2 (math/fast_trig.hpp) and of its N-lane form
+//! (math/simd_lanes.hpp), which repeats its operations bit for bit. Data only (no
 //! functions), so the files compiled for another instruction set may include it.
 namespace fdyn {
 //! atan(k/8) [rad] (exact decimal expansions of the doubles nearest to the true values).

@@ -14,7 +14,6 @@
 #endif
 
 #include "fdyn/math/types.hpp"
-#include "fdyn/math/atan_table.hpp"
 
 namespace fdyn::simd {
 
@@ -51,29 +50,6 @@ inline vd sqrt(vd v) {
 #else
   return vd{std::sqrt(v[0]), std::sqrt(v[1])};
 #endif
-}
-
-//! atan2 of each lane with exactly the operations of fdyn::atan2_fast (math/fast_trig.hpp), so the
-//! result is bit-identical to it (unit test).
-inline vd atan2_fast(vd y, vd x) {
-  const vd ax = abs(x), ay = abs(y);
-  const vm swap = ay > ax;
-  const vd num = select(swap, ax, ay), den = select(swap, ay, ax);
-  const vm zero = den == splat(0.0);
-  const vd z = num / select(zero, splat(1.0), den);  // [0, 1]; 0 where den = 0 (then num = 0 too)
-  const vd kz = z * 8.0 + 0.5;
-  const auto index = [](double v) { return v >= 0.0 && v < 9.0 ? static_cast<int>(v) : 0; };  // NaN: 0
-  const int k0 = index(kz[0]), k1 = index(kz[1]);
-  const vd c = vd{0.125 * k0, 0.125 * k1};
-  const vd zp = (z - c) / (1.0 + z * c);
-  const vd w = zp * zp, w2 = w * w;
-  const vd poly =
-      (1.0 - w * (1.0 / 3.0)) + w2 * ((1.0 / 5.0 - w * (1.0 / 7.0)) + w2 * (1.0 / 9.0 - w * (1.0 / 11.0)));
-  vd a = vd{kAtanEighths[k0], kAtanEighths[k1]} + zp * poly;
-  a = select(swap, 0.5 * kPi - a, a);
-  a = select(x < 0.0, kPi - a, a);
-  a = select(y < 0.0, -a, a);
-  return select(zero, splat(0.0), a);
 }
 
 }  // namespace fdyn::simd

@@ -8,7 +8,6 @@
 
 #include "fdyn/aero/airfoil.hpp"
 #include "fdyn/math/fast_trig.hpp"
-#include "fdyn/math/simd.hpp"
 #include "fdyn/math/types.hpp"
 #include "fdyn/rotor/blade_kernel.hpp"
 
@@ -69,26 +68,9 @@ class SectionLookup {
     for (auto e : exact_) all_exact_ = all_exact_ && e;
   }
   bool active() const { return active_; }
-  //! Every cell is served from the grid (then eval_grid() applies everywhere).
+  //! Every cell is served from the grid (then the element kernels' grid lookup applies everywhere).
   bool all_exact() const { return all_exact_; }
 
-  //! eval() for two angles at once when all_exact(): the same operations lane by lane
-  //! (bit-identical to eval()).
-  void eval_grid(simd::vd alpha, simd::vd& cl, simd::vd& cd) const {
-    simd::vd a = alpha;
-    for (int l = 0; l < simd::kLanes; ++l)
-      if (!(std::abs(a[l]) <= kWrapLimit)) a[l] = wrap_pi(a[l]);
-    while (simd::any(a >= kPi)) a = simd::select(a >= kPi, a - 2.0 * kPi, a);
-    while (simd::any(a < -kPi)) a = simd::select(a < -kPi, a + 2.0 * kPi, a);
-    const simd::vd u = (a + kPi) * (1.0 / kStep);
-    for (int l = 0; l < simd::kLanes; ++l) {
-      const int i = cell_of(u[l]);
-      const double t = u[l] - i;
-      const double* n = &node_[2 * i];
-      cl[l] = n[0] + t * (n[2] - n[0]);
-      cd[l] = n[1] + t * (n[3] - n[1]);
-    }
-  }
   //! The grid nodes, cl and cd interleaved (2 (kCells + 1) values), for the SIMD element kernel.
   const double* grid_nodes() const { return node_.data(); }
   //! Fraction of the grid cells served from the grid (diagnostics/tests).
