@@ -1,4 +1,4 @@
-//! `fdyn batch FILE... [--out DIR] [--jobs N]`: runs many scenario/study files side by side in
+//! `fdyn batch FILE... [--out DIR] [--jobs N] [--set FIELD=VALUE]`: runs many scenario/study files side by side in
 //! threads, each into DIR/<file stem>, as `fdyn run` would. Results are bit-identical to serial
 //! runs (every run owns its state; models are immutable).
 #include <algorithm>
@@ -19,6 +19,7 @@ struct BatchOptions {
   std::string out = "out";
   unsigned jobs = 0;
   bool quiet = false, force = false;
+  std::vector<std::string> settings;  //!< --set FIELD=VALUE, applied to every file
 };
 
 int batch(const BatchOptions& o) {
@@ -40,7 +41,7 @@ int batch(const BatchOptions& o) {
     for (std::size_t i; (i = next.fetch_add(1)) < o.files.size();) {
       const std::string out = (std::filesystem::path(o.out) / stems[i]).string();
       try {
-        codes[i] = run_file(o.files[i], out, true, false, o.force);
+        codes[i] = run_file(o.files[i], out, true, false, o.force, o.settings);
       } catch (const InputError& e) {
         codes[i] = kBadInput, messages[i] = std::string("error: ") + e.what();
       } catch (const NumericalError& e) {
@@ -76,6 +77,8 @@ void register_batch(CLI::App& app, Action& action) {
   cmd->add_option("--jobs,-j", o->jobs, "threads (default: the number of cores)")->check(CLI::Range(1u, 256u));
   cmd->add_flag("--quiet,-q", o->quiet, "report only failures");
   cmd->add_flag("--force", o->force, "write into non-empty output folders that fdyn did not create");
+  cmd->add_option("--set", o->settings, "FIELD=VALUE: as fdyn run --set, applied to every file; repeatable")
+      ->allow_extra_args(false);
   cmd->footer(
       "Each run is independent and deterministic: the same files give bit-identical outputs\n"
       "whether run here in parallel or one by one with `fdyn run`.\n"

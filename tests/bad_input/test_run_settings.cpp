@@ -1,4 +1,4 @@
-// `fdyn run --set FIELD=VALUE`: a field changed on the command line is validated like the file's
+// `fdyn run --set FIELD=VALUE` (and `fdyn batch --set`): a field changed on the command line is validated like the file's
 // own value, recorded in summary.json, and a bad setting exits 2 naming the setting (no output).
 #include "fdyn/test_paths.hpp"
 #include <gtest/gtest.h>
@@ -68,5 +68,25 @@ TEST(RunSettings, BadSettingsExitTwoNamingTheFieldAndWriteNothing) {
     EXPECT_EQ(r.exit_code, 2) << c.setting << ": " << r.output;
     EXPECT_NE(r.output.find(c.expect), std::string::npos) << c.setting << ": " << r.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.setting;
+  }
+}
+
+// The same settings for every file of a batch: two files (the same closed-form drop from 100 m and
+// from 50 m), both run for 3 s instead of 2.
+TEST(RunSettings, BatchAppliesThemToEveryFile) {
+  TempDir d;
+  d.write("ball.yaml", kBall);
+  const auto a = d.write("a.yaml", kDrop);
+  std::string drop50 = kDrop;
+  drop50.replace(drop50.find("[0, 100, 0]"), 11, "[0, 50, 0]");
+  const auto b = d.write("b.yaml", drop50);
+  const CliResult r = run_fdyn("batch '" + a.string() + "' '" + b.string() + "' -q --set duration=3 --out '" +
+                               (d.path() / "o").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const auto& [stem, h0] : {std::pair<std::string, double>{"a", 100.0}, {"b", 50.0}}) {
+    std::ifstream in(d.path() / "o" / stem / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_NEAR(j["metrics"]["h"]["value"].get<double>(), h0 - 0.5 * 9.80665 * 9.0, 1e-6) << stem;
+    EXPECT_EQ(j["settings"][0].get<std::string>(), "duration=3") << stem;
   }
 }
