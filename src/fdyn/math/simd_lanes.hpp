@@ -11,6 +11,7 @@
 //! rounded sqrt and division, and the integer conversions truncate like static_cast<int>. A kernel
 //! that repeats the scalar operations in the same order is therefore bit-identical to the scalar
 //! code and to the two-lane form of math/simd.hpp (unit tests). Pure functions, no state.
+#include <climits>
 #include <cstdint>
 #include <cstring>
 #include <numbers>
@@ -102,7 +103,9 @@ inline typename V<N>::d sqrt(typename V<N>::d v) {
   for (int l = 0; l < N; ++l) r[l] = __builtin_sqrt(v[l]);
   return r;
 }
-//! static_cast<int>(v) lane by lane, as doubles (exact), and the integers themselves.
+//! static_cast<int>(v) lane by lane, as doubles (exact), and the integers themselves. A lane that
+//! is NaN or outside the int range gives INT_MIN, as the AVX2 conversion does (no undefined
+//! conversion; callers clamp the index).
 template <int N>
 inline typename V<N>::d trunc_index(typename V<N>::d v, int* idx) {
 #if defined(__AVX2__)
@@ -114,7 +117,8 @@ inline typename V<N>::d trunc_index(typename V<N>::d v, int* idx) {
 #endif
   typename V<N>::d r;
   for (int l = 0; l < N; ++l) {
-    idx[l] = static_cast<int>(v[l]);
+    constexpr double kIntRange = 2147483648.0;  // 2^31
+    idx[l] = v[l] > -kIntRange - 1.0 && v[l] < kIntRange ? static_cast<int>(v[l]) : INT_MIN;
     r[l] = idx[l];
   }
   return r;
