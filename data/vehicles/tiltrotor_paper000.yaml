@@ -45,7 +45,7 @@ nacelles:
   servo_gain: 1.0                        # 1/s (chosen; XV-15 conversion actuator is rate limited)
 
 rotors:
-  # [paper] two rotors, D = 5 m, 3 blades, sigma = 0.1146, NACA 23012 (rotor file by the rotor worker).
+  # [paper] two rotors, D = 5 m, 3 blades, sigma = 0.1146, NACA 23012; blade geometry and airfoil in the rotor file.
   file: ../rotors/paper000_rotor.yaml
   # Hub 1.3 m from the pivot along the shaft: XV-15 1.71 m (5.6 ft, SP-2000-4517 Fig. A-2) x 0.75.
   hub_from_pivot: 1.3 m

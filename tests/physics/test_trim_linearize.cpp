@@ -79,7 +79,7 @@ TEST(LinearizeRigidBody, MatchesAnalyticJacobian) {
 
 const TiltrotorVehicle& averaged() { return test::tiltrotor_averaged(); }
 
-// Issue 4: the tiltrotor's eigenvalues change by no more than 1 % when the difference step
+// The tiltrotor's eigenvalues change by no more than 1 % when the difference step
 // halves (airplane cruise, full model incl. rotor states, and the residualized rigid model).
 TEST(LinearizeTiltrotor, EigenvaluesInsensitiveToHalvingTheStep) {
   const auto& v = averaged();

@@ -10,7 +10,7 @@
 //! (ISO C++ mode and -ffp-contract=off; the wide translation unit is built without -mfma), correctly
 //! rounded sqrt and division, and the integer conversions truncate like static_cast<int>. A kernel
 //! that repeats the scalar operations in the same order is therefore bit-identical to the scalar
-//! code and to the two-lane form of math/simd.hpp (unit tests). Pure functions, no state.
+//! code (unit tests). Pure functions, no state.
 #include <climits>
 #include <cstdint>
 #include <cstring>

@@ -116,7 +116,8 @@ class TiltrotorVehicle final : public Vehicle {
   Vec default_input() const override;
   void derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& xdot) const override;
   void output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const override;
-  //! The 16 standard columns from the rigid-body state and the wind alone (no rotor/airframe evaluation).
+  //! The cheap columns (cheap_output_count) from the state, the inputs and the wind alone (no
+  //! rotor/airframe evaluation).
   void standard_output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const override;
   //! The standard columns, the nacelle angle and its command.
   int cheap_output_count() const override;
