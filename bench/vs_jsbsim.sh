@@ -95,6 +95,13 @@ print(f"simulated per pair: fdyn {r[-1][5]:g} s (five cases), JSBSim {r[-1][6]:g
   # The cases' integrator as run (summary.json: method, simulated time / steps), and the wall time
   # per derivative evaluation (whole processes) against the time that would match JSBSim's RTF.
   printf '%s\n' "${rows[@]}" >"$work/rows"
+  # The two rotors' loads alone (bench_rotor: the shipped rotor file, loads without the hub
+  # acceleration response, median of 5 repetitions), a lower bound of one evaluation's cost.
+  local bench_rotor=$repo/${BUILD_DIR:-build}/bench/bench_rotor
+  if [[ -x $bench_rotor ]]; then
+    "$bench_rotor" --benchmark_filter='^BM_RotorShipped$' --benchmark_repetitions=5 --benchmark_min_time=0.2 \
+      --benchmark_format=json >"$work/rotor.json" 2>/dev/null || rm -f "$work/rotor.json"
+  fi
   python3 - "$work" "${cases[@]}" <<'PY'
 import json, statistics, sys
 work, cases = sys.argv[1], sys.argv[2:]
@@ -112,6 +119,16 @@ jrtf = statistics.median(x[3] for x in r)
 print(f"derivative evaluations: {evals} per pair = {evals / sim:.0f} per simulated second")
 print(f"fdyn wall time per evaluation (whole processes, median): {1e6 * wall / evals:.2f} us;"
       f" at JSBSim's median RTF: {1e6 * sim / jrtf / evals:.2f} us")
+try:
+    b = json.load(open(f"{work}/rotor.json"))["benchmarks"]
+    t = [x["real_time"] * {"ns": 1e-3, "us": 1.0}[x["time_unit"]] for x in b if x.get("run_type") == "iteration"]
+    rotor_us = 2 * statistics.median(t)
+    budget_us = 1e6 * sim / jrtf / evals
+    print(f"two rotors' loads alone (bench_rotor BM_RotorShipped, {b[0].get('label', '')}, no hub acceleration"
+          f" response, median of {len(t)}): {rotor_us:.2f} us per evaluation = {100 * rotor_us / budget_us:.0f} %"
+          " of the time per evaluation that matches JSBSim")
+except (OSError, KeyError, ValueError, IndexError):
+    print("two rotors' loads alone: bench_rotor not built (scripts/build.sh builds it)")
 PY
   echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"
 }
