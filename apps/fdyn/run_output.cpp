@@ -18,8 +18,8 @@ nlohmann::json run_summary(const Scenario& s, const RunResult& r) {
   j["steps"] = r.stats.steps;
   j["rejected_steps"] = r.stats.rejected;
   j["derivative_evaluations"] = r.stats.evaluations;
-  j["integrator"] = s.run.integrator.method == IntegratorSettings::Method::rk4 ? "rk4" : "dopri5";
-  if (s.run.integrator.method == IntegratorSettings::Method::rk4) j["integrator_step_s"] = s.run.integrator.step;
+  j["integrator"] = to_string(s.run.integrator.method);
+  if (fixed_step(s.run.integrator.method)) j["integrator_step_s"] = s.run.integrator.step;
   j["wall_time_s"] = r.wall_seconds;
   j["real_time_factor"] = r.wall_seconds > 0 ? nlohmann::json((r.t_final - s.run.t0) / r.wall_seconds) : nlohmann::json(nullptr);
   j["interrupted"] = r.interrupted;

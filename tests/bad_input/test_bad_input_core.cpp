@@ -84,7 +84,7 @@ TEST(BadInput, UnknownVehicleType) {
   check_case({"type", replace(kBall, "type: rigid_body", "type: rigid_bdy"), kScenario, {"ball.yaml:1", "unknown vehicle type 'rigid_bdy'", "did you mean 'rigid_body'"}});
 }
 TEST(BadInput, UnknownChoice) {
-  check_case({"choice", kBall, replace(kScenario, "method: rk4", "method: rk5"), {"s.yaml:4", "integrator.method", "one of [rk4, dopri5]"}});
+  check_case({"choice", kBall, replace(kScenario, "method: rk4", "method: euler"), {"s.yaml:4", "integrator.method", "one of [rk4, rk5, dopri5]"}});
 }
 TEST(BadInput, VeryLargeFile) {
   TempDir d;

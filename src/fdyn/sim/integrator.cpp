@@ -7,17 +7,27 @@
 
 namespace fdyn {
 
+const char* to_string(IntegratorSettings::Method m) {
+  switch (m) {
+    case IntegratorSettings::Method::rk4: return "rk4";
+    case IntegratorSettings::Method::rk5: return "rk5";
+    case IntegratorSettings::Method::dopri5: return "dopri5";
+  }
+  return "?";
+}
+
 IntegratorSettings read_integrator(const ConfigNode& n) {
   n.expect_keys({"method", "step", "rtol", "atol", "max_step", "min_step"});
   IntegratorSettings s;
-  const auto m = n["method"].choice({"rk4", "dopri5"});
-  s.method = m == "rk4" ? IntegratorSettings::Method::rk4 : IntegratorSettings::Method::dopri5;
-  if (s.method == IntegratorSettings::Method::rk4) {
+  const auto m = n["method"].choice({"rk4", "rk5", "dopri5"});
+  using M = IntegratorSettings::Method;
+  s.method = m == "rk4" ? M::rk4 : m == "rk5" ? M::rk5 : M::dopri5;
+  if (fixed_step(s.method)) {
     s.step = n["step"].in_range(1e-7, 1.0, Dim::time);
     for (const char* k : {"rtol", "atol", "max_step", "min_step"})  // settings of the adaptive method only
       if (n.has(k))
-        throw InputError(n[k].where() + ": field '" + n[k].field() +
-                         "' is not used by method rk4 (fixed step); remove it or use method: dopri5");
+        throw InputError(n[k].where() + ": field '" + n[k].field() + "' is not used by method " + m +
+                         " (fixed step); remove it or use method: dopri5");
   } else {
     if (n.has("step")) s.step = n["step"].in_range(1e-9, 10.0, Dim::time);
     if (n.has("rtol")) s.rtol = n["rtol"].in_range(1e-14, 1e-1);
@@ -27,6 +37,21 @@ IntegratorSettings read_integrator(const ConfigNode& n) {
   }
   return s;
 }
+
+namespace {
+// Dormand-Prince 5(4) coefficients (Dormand & Prince 1980, Table 2): nodes c, stage weights a,
+// 5th-order weights b (b2 = 0, and b7 = 0: the 5th-order solution needs six stages), and the
+// differences e of the 5th- and 4th-order weights (error estimate of dopri5).
+constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+constexpr double a21 = 1.0 / 5;
+constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200, e6 = 22.0 / 525,
+                 e7 = -1.0 / 40;
+}  // namespace
 
 Integrator::Integrator(IntegratorSettings s, std::size_t n)
     : s_(s), h_next_(s.step), k1_(n), k2_(n), k3_(n), k4_(n), k5_(n), k6_(n), k7_(n), xt_(n), xn_(n), err_(n) {}
@@ -44,32 +69,39 @@ void Integrator::rk4_step(const OdeFunction& f, double t, double h, Vec& x) {
   ++stats_.steps;
 }
 
+void Integrator::rk5_step(const OdeFunction& f, double t, double h, Vec& x) {
+  f(t, x, k1_);
+  xt_ = x + h * a21 * k1_;
+  f(t + c2 * h, xt_, k2_);
+  xt_ = x + h * (a31 * k1_ + a32 * k2_);
+  f(t + c3 * h, xt_, k3_);
+  xt_ = x + h * (a41 * k1_ + a42 * k2_ + a43 * k3_);
+  f(t + c4 * h, xt_, k4_);
+  xt_ = x + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
+  f(t + c5 * h, xt_, k5_);
+  xt_ = x + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
+  f(t + h, xt_, k6_);
+  x += h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
+  stats_.evaluations += 6;
+  ++stats_.steps;
+}
+
 void Integrator::advance(const OdeFunction& f, double t0, double t1, Vec& x,
                          const std::function<void(double, Vec&)>& after_step) {
   if (!(t1 > t0)) return;
-  if (s_.method == IntegratorSettings::Method::rk4) {
+  if (fixed_step(s_.method)) {
     // Whole number of equal steps no longer than `step`: lands on t1 without a sliver step.
     const double span = t1 - t0;
     const long n = std::max(1L, static_cast<long>(std::ceil(span / s_.step - 1e-9)));
     const double h = span / static_cast<double>(n);
     for (long i = 0; i < n; ++i) {
       const double t = t0 + static_cast<double>(i) * h;
-      rk4_step(f, t, h, x);
+      if (s_.method == IntegratorSettings::Method::rk4) rk4_step(f, t, h, x);
+      else rk5_step(f, t, h, x);
       if (after_step) after_step(i + 1 == n ? t1 : t + h, x);
     }
     return;
   }
-  // Dormand-Prince 5(4) coefficients (Dormand & Prince 1980, Table 2).
-  constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
-  constexpr double a21 = 1.0 / 5;
-  constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
-  constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-  constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
-  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
-                   a65 = -5103.0 / 18656;
-  constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
-  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
-                   e6 = 22.0 / 525, e7 = -1.0 / 40;
   double t = t0;
   f(t, x, k1_);
   ++stats_.evaluations;

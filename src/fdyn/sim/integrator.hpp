@@ -1,6 +1,9 @@
 #pragma once
 //! ODE integrators for xdot = f(t, x). Allocation-free after construction for a fixed size.
-//!  - rk4: classical 4th-order Runge-Kutta with a fixed step.
+//!  - rk4: classical 4th-order Runge-Kutta with a fixed step (4 evaluations per step).
+//!  - rk5: the 5th-order formula of the Dormand-Prince 5(4) pair with a fixed step (6 evaluations
+//!    per step, no error estimate). Where a fast, lightly damped mode limits the step (blade
+//!    flapping), one rk5 step per controller period is more accurate than two rk4 steps.
 //!  - dopri5: Dormand-Prince 5(4) embedded pair (FSAL) with PI step-size control on a mixed
 //!    absolute/relative error norm (Hairer, Norsett & Wanner, "Solving ODEs I", sec. II.4).
 #include <functional>
@@ -15,15 +18,19 @@ namespace fdyn {
 using OdeFunction = std::function<void(double, const Vec&, Vec&)>;
 
 struct IntegratorSettings {
-  enum class Method { rk4, dopri5 };
+  enum class Method { rk4, rk5, dopri5 };
   Method method = Method::rk4;
-  double step = 0.001;      //!< [s] rk4 step; dopri5 initial step guess
+  double step = 0.001;      //!< [s] rk4/rk5 step; dopri5 initial step guess
   double rtol = 1e-8;       //!< dopri5 relative tolerance
   double atol = 1e-10;      //!< dopri5 absolute tolerance
   double max_step = 0.1;    //!< [s] dopri5 step limit
   double min_step = 1e-12;  //!< [s] dopri5: below this the run stops with an error
 };
-//! Reads {method: rk4|dopri5, step:, rtol:, atol:, max_step:}.
+//! The method's name in input files and outputs: "rk4", "rk5", "dopri5".
+const char* to_string(IntegratorSettings::Method m);
+//! True for the fixed-step methods (rk4, rk5).
+inline bool fixed_step(IntegratorSettings::Method m) { return m != IntegratorSettings::Method::dopri5; }
+//! Reads {method: rk4|rk5|dopri5, step:, rtol:, atol:, max_step:}.
 IntegratorSettings read_integrator(const ConfigNode& n);
 
 struct IntegrationStats {
@@ -45,6 +52,7 @@ class Integrator {
 
  private:
   void rk4_step(const OdeFunction& f, double t, double h, Vec& x);
+  void rk5_step(const OdeFunction& f, double t, double h, Vec& x);
   IntegratorSettings s_;
   IntegrationStats stats_;
   double h_next_;  // dopri5 step carried between calls

@@ -150,7 +150,7 @@ Scenario load_scenario(const ConfigNode& root, const ModelRegistry& models, cons
     const SizeLimits lim = SizeLimits::from_environment();
     check_size(root["duration"], s.run.duration / s.run.output_period, lim.rows, "output rows (duration x output_rate)",
                "FDYN_MAX_ROWS");
-    if (s.run.integrator.method == IntegratorSettings::Method::rk4)
+    if (fixed_step(s.run.integrator.method))
       check_size(root["duration"], s.run.duration / s.run.integrator.step, lim.samples, "integration steps", "FDYN_MAX_SAMPLES");
     for (const auto& c : s.controllers)
       check_size(root.has("controller") ? root["controller"] : root["duration"], s.run.duration / c->period(), lim.samples,
