@@ -1,9 +1,9 @@
 // Integration-step policy of the individual-blade tiltrotor (paper-000 aircraft): RK4 at
-// 72 (reference), 36, 24, 18, 12 and 9 steps per revolution. For each flight condition (hover,
+// 72 (reference), 36, 24, 18, 12, 9 and 8 steps per revolution, RK5 at 12 and 8. For each flight condition (hover,
 // 130 km/h in helicopter mode, 220 km/h in airplane mode; trimmed) the full vehicle flies freely for kRevolutions
 // revolutions from the trim; over the last revolution the mean thrust, power and hub moments of
 // both rotors are taken (loads evaluated at every step, i.e. the periodic signal sampled N times
-// per revolution) and the blade flap angles at its end are compared with the 72-steps reference.
+// per revolution) and the blade flap angles at its end are compared with the RK4 72-steps reference.
 // Acceptance (README.md): mean thrust, power, hub moments within 0.5 % (moments relative
 // to thrust x radius, as they are near zero in trim), flapping within 0.1 deg.
 // Also prints the CPU time and real-time factor of 5 s of free flight per step policy.
@@ -30,11 +30,18 @@ struct Means {
   double cpu = 0;                                  // [s] of the flight
 };
 
-Means fly(const TiltrotorVehicle& v, const Environment& env, const Vec& x0, const Vec& u, int steps_per_rev) {
+//! A fixed-step method at a number of steps per revolution.
+struct Policy {
+  IntegratorSettings::Method method;
+  int steps_per_rev;
+};
+
+Means fly(const TiltrotorVehicle& v, const Environment& env, const Vec& x0, const Vec& u, Policy pol) {
+  const int steps_per_rev = pol.steps_per_rev;
   const double Omega = x0(tr::kOmega);
   const double h = 2.0 * kPi / Omega / steps_per_rev;
   IntegratorSettings is;
-  is.method = IntegratorSettings::Method::rk4;
+  is.method = pol.method;
   is.step = h;
   Integrator integ(is, static_cast<std::size_t>(x0.size()));
   const OdeFunction f = [&](double t, const Vec& x, Vec& dx) { v.derivatives(t, x, u, env, dx); };
@@ -75,23 +82,27 @@ int main() {
     double speed, delta;
   } conds[] = {{"hover", 0.0, 0.5 * kPi}, {"130 km/h helicopter", 130.0 * kKmh, 0.5 * kPi},
                {"220 km/h airplane", 220.0 * kKmh, 0.0}};
-  const int policies[] = {72, 36, 24, 18, 12, 9, 8};
+  using M = IntegratorSettings::Method;
+  const Policy policies[] = {{M::rk4, 72}, {M::rk4, 36}, {M::rk4, 24}, {M::rk4, 18}, {M::rk4, 12},
+                             {M::rk4, 9},  {M::rk4, 8},  {M::rk5, 12}, {M::rk5, 8}};
   for (const Cond& c : conds) {
     TiltrotorTrimSpec s;
     s.airspeed = c.speed;
     s.delta = c.delta;
     const TiltrotorTrimResult trv = trim_tiltrotor(v, env, s);  // periodic individual-blade start
     std::printf("\n%s (trim: %s)\n", c.name, trv.message.c_str());
-    std::printf("steps/rev  step[ms]  dT[%%]    dP[%%]    dMx[%%TR] dMz[%%TR] dbeta[deg]  RTF(%d revs)\n", kRevolutions + 1);
+    std::printf("method  steps/rev  step[ms]  dT[%%]    dP[%%]    dMx[%%TR] dMz[%%TR] dbeta[deg]  RTF(%d revs)\n",
+                kRevolutions + 1);
     Means ref;
-    for (int N : policies) {
-      const Means m = fly(v, env, trv.x, trv.u, N);
-      if (N == policies[0]) ref = m;
+    for (const Policy& pol : policies) {
+      const int N = pol.steps_per_rev;
+      const Means m = fly(v, env, trv.x, trv.u, pol);
+      if (&pol == &policies[0]) ref = m;
       double db = 0;
       for (int i = 0; i < 2; ++i)
         for (int b = 0; b < nb; ++b) db = std::max(db, std::abs(m.beta[i][b] - ref.beta[i][b]));
       const double sim = (kRevolutions + 1) * 2.0 * kPi / trv.x(tr::kOmega);
-      std::printf("%9d  %8.3f  %7.4f  %7.4f  %7.4f  %7.4f  %9.5f   %6.0f\n", N, 1e3 * 2.0 * kPi / trv.x(tr::kOmega) / N,
+      std::printf("%-6s  %9d  %8.3f  %7.4f  %7.4f  %7.4f  %7.4f  %9.5f   %6.0f\n", to_string(pol.method), N, 1e3 * 2.0 * kPi / trv.x(tr::kOmega) / N,
                   100.0 * (m.thrust / ref.thrust - 1.0), 100.0 * (m.power / ref.power - 1.0),
                   100.0 * (m.mx - ref.mx) / ref.scale_moment, 100.0 * (m.mz - ref.mz) / ref.scale_moment,
                   rad2deg(db), m.cpu > 0 ? sim / m.cpu : 0.0);
@@ -104,12 +115,13 @@ int main() {
   ic.extra.push_back({"delta_nacelle", 0.5 * kPi});
   const Vec x0 = v.initial_state(ic, env);
   std::printf("\n5 s free flight from the hover trim (bench_tiltrotor setup), CPU time\n");
-  std::printf("steps/rev  evaluations  CPU[ms]  us/eval  real-time factor\n");
-  for (int N : policies) {
+  std::printf("method  steps/rev  evaluations  CPU[ms]  us/eval  real-time factor\n");
+  for (const Policy& pol : policies) {
+    const int N = pol.steps_per_rev;
     RunSettings rs;
     rs.duration = 5.0;
     rs.output_period = 0.05;
-    rs.integrator.method = IntegratorSettings::Method::rk4;
+    rs.integrator.method = pol.method;
     rs.integrator.step = 2.0 * kPi / p.speed_schedule(0.5 * kPi) / N;
     double best = 1e9;
     RunResult r;
@@ -118,7 +130,7 @@ int main() {
       r = simulate(v, env, x0, tr.u, {}, rs);
       best = std::min(best, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     }
-    std::printf("%9d  %11ld  %7.1f  %7.2f  %8.0f\n", N, static_cast<long>(r.stats.evaluations), 1e3 * best,
+    std::printf("%-6s  %9d  %11ld  %7.1f  %7.2f  %8.0f\n", to_string(pol.method), N, static_cast<long>(r.stats.evaluations), 1e3 * best,
                 1e6 * best / static_cast<double>(r.stats.evaluations), r.t_final / best);
   }
   return 0;

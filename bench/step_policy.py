@@ -1,15 +1,16 @@
 #!/usr/bin/env python3
-"""Step policy of the tiltrotor flight cases: their metrics at candidate RK4 steps against a fine step.
+"""Step policy of the tiltrotor flight cases: their metrics at candidate integrators against a fine step.
 
-Runs each case (default: the five shipped cases and their turbulence variants) at the reference
-step and at each candidate step (the same scenario otherwise, overriding `integrator.step`), and
-prints, per step, the largest change of a metric as a fraction of the magnitude of its stated limit
+Runs each case (default: the five shipped cases and their turbulence variants) with the reference
+integrator (RK4 at a fine step) and with each candidate METHOD:STEP (the fixed-step methods rk4 and
+rk5; the same scenario otherwise, overriding `integrator.method` and `integrator.step`), and
+prints, per candidate, the largest change of a metric as a fraction of the magnitude of its stated limit
 (the scenario's own `limit`, or, for a turbulence variant, the still-air case's), the metric it
 occurs in, the largest change of a metric without a limit, and the derivative evaluations per
 simulated second. Uses the Python module (build/python).
 
 Prints Markdown (docs/tiltrotor.md shows it: bench/update_docs.py).
-Usage: bench/step_policy.py [--steps 0.01 0.005] [--reference 0.002] [--threads 2] [--out FILE]
+Usage: bench/step_policy.py [--candidates rk4:0.01 rk4:0.005 rk5:0.01] [--reference 0.002] [--threads 2] [--out FILE]
 """
 import argparse
 import os
@@ -32,7 +33,8 @@ def limit_of(m):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--steps", type=float, nargs="+", default=[0.01, 0.005], help="candidate RK4 steps [s]")
+    ap.add_argument("--candidates", nargs="+", default=["rk4:0.01", "rk4:0.005", "rk5:0.01"],
+                    help="candidate integrators METHOD:STEP (step in s)")
     ap.add_argument("--reference", type=float, default=0.002, help="reference RK4 step [s]")
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--cases", nargs="+", default=None, help="scenario stems (default: five cases and turbulence)")
@@ -40,43 +42,52 @@ def main():
     a = ap.parse_args()
     stems = a.cases or [c + v for c in CASES for v in ("", "_turbulence")]
     path = lambda s: os.path.join(repo, "data", "scenarios", s + ".yaml")
-    steps = [a.reference] + a.steps
-    jobs = [(path(s), {"integrator.step": h, "integrator.method": "rk4"}) for h in steps for s in stems]
+    def parse(c):
+        method, _, step = c.partition(":")
+        if method not in ("rk4", "rk5") or not step:
+            ap.error(f"candidate '{c}': expected METHOD:STEP with METHOD rk4 or rk5")
+        return method, float(step)
+    ref = ("rk4", a.reference)
+    cands = [parse(c) for c in a.candidates]
+    configs = [ref] + cands
+    jobs = [(path(s), {"integrator.step": h, "integrator.method": m}) for m, h in configs for s in stems]
     results = fdyn.run_many(jobs, threads=a.threads)
-    res = {(h, s): results[i * len(stems) + j] for i, h in enumerate(steps) for j, s in enumerate(stems)}
+    res = {(c, s): results[i * len(stems) + j] for i, c in enumerate(configs) for j, s in enumerate(stems)}
+    name = lambda c: f"{c[0].upper()} {1000 * c[1]:g} ms"
     # Limits: the case's own, or those of the still-air case for a variant without limits.
     limits = {}
     for s in stems:
         base = s.replace("_turbulence", "")
-        src = res.get((a.reference, base), res[(a.reference, s)]).metrics
-        own = res[(a.reference, s)].metrics
+        src = res.get((ref, base), res[(ref, s)]).metrics
+        own = res[(ref, s)].metrics
         limits[s] = {k: (limit_of(own[k]) or (limit_of(src[k]) if k in src else None)) for k in own}
 
     lines = []
     out = lines.append
-    out(f"Every metric of {len(stems)} flight cases ({', '.join(f'`{x}`' for x in stems)}) at each RK4 step against RK4 {1000 * a.reference:g} ms:")
+    out(f"Every metric of {len(stems)} flight cases ({', '.join(f'`{x}`' for x in stems)}) with each integrator against {name(ref)}:")
     out("")
-    out("| step | steps/rev at 80 rad/s | evaluations per simulated s | largest change / limit | in | largest change, metric without limit |")
+    out("| integrator | steps/rev at 80 rad/s | evaluations per simulated s | largest change / limit | in | largest change, metric without limit |")
     out("|---|---|---|---|---|---|")
     detail = []
-    for h in a.steps:
+    for c in cands:
+        h = c[1]
         worst, worst_at, free, free_at, evals, sim = 0.0, "-", 0.0, "-", 0, 0.0
         for s in stems:
-            r, ref = res[(h, s)], res[(a.reference, s)]
+            r, rr = res[(c, s)], res[(ref, s)]
             evals += r.summary["derivative_evaluations"]
             sim += r.summary["simulated_time_s"]
-            for k, m in ref.metrics.items():
+            for k, m in rr.metrics.items():
                 d = abs(r.metrics[k]["value"] - m["value"])
                 lim = limits[s].get(k)
                 if lim:
                     if d / lim > worst:
                         worst, worst_at = d / lim, f"{s}: {k} ({m['value']:.4g} -> {r.metrics[k]['value']:.4g} {m.get('unit', '')})"
                     if d / lim > 0.002:
-                        detail.append(f"- {1000 * h:g} ms, {s}: {k} {m['value']:.6g} -> {r.metrics[k]['value']:.6g} {m.get('unit', '')}"
+                        detail.append(f"- {name(c)}, {s}: {k} {m['value']:.6g} -> {r.metrics[k]['value']:.6g} {m.get('unit', '')}"
                                       f" ({100 * d / lim:.2f} % of the limit {lim:g})")
                 elif d > free:
                     free, free_at = d, f"{s}: {k} {d:.3g} {m.get('unit', '')}"
-        out(f"| {1000 * h:g} ms | {2 * 3.141592653589793 / (80 * h):.1f} | {evals / sim:.0f} | {100 * worst:.2f} % | {worst_at} | {free_at} |")
+        out(f"| {name(c)} | {2 * 3.141592653589793 / (80 * h):.1f} | {evals / sim:.0f} | {100 * worst:.2f} % | {worst_at} | {free_at} |")
     out("")
     out("Changes above 0.2 % of a limit:")
     out("")
