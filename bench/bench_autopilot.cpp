@@ -1,8 +1,9 @@
-//! Real-time factor of the five paper-000 flight cases flown by the tiltrotor autopilot
-//! (data/scenarios/tiltrotor_case*.yaml), on one core:
-//!   individual blades (the vehicle file's fidelity, RK4 2 ms as in the scenarios) and
+//! Real-time factor of the five paper-000 flight cases (data/scenarios/tiltrotor_case*.yaml, the
+//! paper's law), run loop only (no start-up, no output files), on one core:
+//!   individual blades (the vehicle file's fidelity, the scenarios' integrator) and
 //!   revolution-average rotors (RK4 10 ms).
-//! Plain program: prints a markdown table (simulated time / wall time).
+//! Plain program: prints a markdown table (simulated time / wall time), which docs/autopilot.md
+//! shows (bench/results/autopilot_rtf.md, copied by bench/update_docs.py).
 #include "fdyn/build_info.hpp"
 #include <chrono>
 #include <cstdio>
@@ -21,7 +22,9 @@ int main(int argc, char** argv) {
                                     "tiltrotor_case3_turns.yaml", "tiltrotor_case4_spirals.yaml",
                                     "tiltrotor_case5_hover_climb.yaml"};
   if (argc > 1) cases = {argv[1]};
-  std::printf("| case | simulated [s] | individual blades: wall [s] | RTF | revolution average: wall [s] | RTF |\n");
+  std::printf("| case | simulated [s] | individual blades (%s %g ms): wall [s] | RTF | revolution average (rk4 10 ms): wall [s] | RTF |\n",
+              to_string(load_scenario(dir / cases.front()).run.integrator.method),
+              1e3 * load_scenario(dir / cases.front()).run.integrator.step);
   std::printf("|---|---|---|---|---|---|\n");
   for (const auto& c : cases) {
     const Scenario s = load_scenario(dir / c);
@@ -31,6 +34,7 @@ int main(int argc, char** argv) {
     const auto* tv = dynamic_cast<const TiltrotorVehicle*>(s.vehicle.get());
     const TiltrotorVehicle avg(with_load_form(tv->params(), LoadForm::revolution_average));
     RunSettings rs = s.run;
+    rs.integrator.method = IntegratorSettings::Method::rk4;
     rs.integrator.step = 0.01;
     const Vec x0 = avg.initial_state(s.initial, s.environment);
     t0 = std::chrono::steady_clock::now();

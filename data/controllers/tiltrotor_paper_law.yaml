@@ -37,7 +37,7 @@
 # V_cmd and H_cmd default to 0: a scenario sets them (every shipped case does).
 type: block_diagram
 name: tiltrotor_paper_law
-rate: 100 Hz                      # [design] = extended law; 2 RK4 steps of 5 ms per sample
+rate: 100 Hz                      # [design] = extended law; one RK5 step of 10 ms per sample in the flight cases
 commands:
   V_cmd: {value: 0, unit: m/s}
   H_cmd: {value: 0, unit: m}

@@ -9,7 +9,7 @@ description: "Paper 000 case 1: conversion helicopter -> airplane -> helicopter 
 vehicle: ../vehicles/tiltrotor_paper000.yaml
 duration: 280 s
 output_rate: 10
-integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
+integrator: {method: rk5, step: 0.01}    # individual blades: one 5th-order step per 10 ms controller period (7.9 steps/rev at 80 rad/s, 6 evaluations); closer to a 2 ms RK4 run than 5 ms RK4 is (step policy, docs/tiltrotor.md)
 initial:
   position_g: [0, 100, 0]
   # 220 km/h is beyond the elevator-at-0 trim (it needs 10.3 deg of the 10 deg cyclic): the trim holds

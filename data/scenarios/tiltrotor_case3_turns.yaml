@@ -6,7 +6,7 @@ description: "Paper 000 case 3: left turns, helicopter mode, 100 m, 130 km/h, ba
 vehicle: ../vehicles/tiltrotor_paper000.yaml
 duration: 175 s
 output_rate: 20
-integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
+integrator: {method: rk5, step: 0.01}    # individual blades: one 5th-order step per 10 ms controller period (7.9 steps/rev at 80 rad/s, 6 evaluations); closer to a 2 ms RK4 run than 5 ms RK4 is (step policy, docs/tiltrotor.md)
 initial:
   position_g: [0, 100, 0]
   trim: {speed: 130 km/h, nacelle: 90 deg, height: 100 m}

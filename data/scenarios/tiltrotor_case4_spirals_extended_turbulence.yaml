@@ -10,7 +10,7 @@ description: "Paper 000 case 4: left climbing and right descending spirals, heli
 vehicle: ../vehicles/tiltrotor_paper000.yaml
 duration: 215 s
 output_rate: 10
-integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
+integrator: {method: rk5, step: 0.01}    # individual blades: one 5th-order step per 10 ms controller period (7.9 steps/rev at 80 rad/s, 6 evaluations); closer to a 2 ms RK4 run than 5 ms RK4 is (step policy, docs/tiltrotor.md)
 initial:
   position_g: [0, 200, 0]
   trim: {speed: 180 km/h, nacelle: 90 deg, height: 200 m}

@@ -9,7 +9,7 @@ vehicle: ../vehicles/tiltrotor_paper000.yaml
 duration: 70 s
 output_rate: 20
 # Individual blades (the vehicle file's fidelity): 2 ms RK4 = 39 steps per rotor revolution.
-integrator: {method: rk4, step: 0.005}    # individual blades: 2 RK4 steps per 10 ms controller period = 15.7 (80 rad/s) - 18 (70 rad/s) steps/rev; metrics agree with 2 ms to ~1e-4 (README, step policy)
+integrator: {method: rk5, step: 0.01}    # individual blades: one 5th-order step per 10 ms controller period (7.9 steps/rev at 80 rad/s, 6 evaluations); closer to a 2 ms RK4 run than 5 ms RK4 is (step policy, docs/tiltrotor.md)
 initial:
   position_g: [0, 30, 0]
   trim: {speed: 0 m/s, nacelle: 90 deg, height: 30 m}

@@ -357,17 +357,19 @@ TEST(AutopilotPaperLaw, SpiralsAndHoverClimb) {
   EXPECT_NEAR(value_at(c5.h, "y_g", 65.0) - 30.0, 90.0, 3.0);
 }
 
-// Step convergence of the scenarios' integration policy (RK4 5 ms = 2 steps per 10 ms controller
-// period, 15.7 steps per revolution at 80 rad/s): case 5 (hover, then climb) flown again at half the
-// step. Reference: the half-step run (RK4's error falls 32x per halving, so it is the more exact
-// one). Tolerance: every metric within 1e-3 of its value (absolute, in the metric's unit: m, m/s,
-// deg, kW) plus 1e-4 relative — far inside the limits the metrics are judged by (0.5 m, 1 m/s).
-// Measured: hover position 2.1e-4 m, climb speed 6.5e-5 m/s, peak power 5e-3 kW (8e-6 relative).
+// Step convergence of the scenarios' integration policy (RK5 10 ms = one step per 10 ms controller
+// period, 7.9 steps per revolution at 80 rad/s): case 5 (hover, then climb) flown again with RK4 at
+// 2.5 ms (four steps per controller period; a 4th-order error 256x below that of RK4 at 10 ms, an
+// independent reference). Tolerance: every metric within 1e-3 of its value (absolute, in the
+// metric's unit: m, m/s, deg, kW) plus 1e-4 relative, far inside the limits the metrics are judged
+// by (0.5 m, 1 m/s). The largest difference of each metric is printed.
 TEST(AutopilotCases, ScenarioStepPolicyIsConverged) {
   Scenario s = load_scenario(kDir / "tiltrotor_case5_hover_climb_extended.yaml");
-  ASSERT_NEAR(s.run.integrator.step, 0.005, 1e-12);
+  ASSERT_EQ(s.run.integrator.method, IntegratorSettings::Method::rk5);
+  ASSERT_NEAR(s.run.integrator.step, 0.01, 1e-12);
   const CaseRun& c = run_case("tiltrotor_case5_hover_climb_extended.yaml");
-  s.run.integrator.step *= 0.5;
+  s.run.integrator.method = IntegratorSettings::Method::rk4;
+  s.run.integrator.step = 0.0025;
   const RunResult fine = simulate(*s.vehicle, s.environment, s.x0, s.u0, s.controllers, s.run);
   ASSERT_TRUE(fine.stop_reason.empty()) << fine.stop_reason;
   const nlohmann::json mf = compute_metrics(s.metrics, fine.history);
@@ -375,6 +377,7 @@ TEST(AutopilotCases, ScenarioStepPolicyIsConverged) {
   for (const auto& [name, m] : c.metrics.items()) {
     const double a = m["value"].get<double>(), b = mf[name]["value"].get<double>();
     EXPECT_NEAR(a, b, 1e-3 + 1e-4 * std::abs(b)) << name;
+    std::printf("  %s: %.6g against %.6g (difference %.2g)\n", name.c_str(), a, b, std::abs(a - b));
     ++compared;
   }
   EXPECT_GE(compared, 5);
