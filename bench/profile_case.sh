@@ -63,7 +63,7 @@ parts = [('whole process', total),
          ('  initial trim', get(r'fdyn::TiltrotorTrim::trim\(')),
          ]
 print(f"callgrind instruction profile of `fdyn run {scen.split('/')[-1]}` (commit {commit})")
-print(f"simulated {sim:g} s, {s['steps']} RK4 steps, {nd} derivative evaluations")
+print(f"simulated {sim:g} s, {s['steps']} {s.get('integrator', 'rk4').upper()} steps, {nd} derivative evaluations")
 print()
 print(f"| part | instructions [M] | share |")
 print(f"|---|---|---|")
