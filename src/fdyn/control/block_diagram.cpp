@@ -114,6 +114,7 @@ class BlockDiagramBuilder {
       d_.signal_names_.push_back(s);
       units_.push_back(v_.outputs()[static_cast<std::size_t>(yi)].unit);
       d_.vehicle_sources_.emplace_back(idx, yi);
+      d_.output_columns_read_ = std::max(d_.output_columns_read_, yi + 1);
       return idx;
     }
     std::vector<std::string> all = d_.signal_names_;

@@ -43,11 +43,7 @@ class BlockDiagram final : public Controller {
   void output(double t, const Vec& z, Vec& y) const override;
   //! One past the highest vehicle output column the diagram reads (the runner evaluates the
   //! full outputs at a sample only when the vehicle's cheap ones do not cover it).
-  int output_columns_read() const override {
-    int n = 0;
-    for (const auto& src : vehicle_sources_) n = std::max(n, src.second + 1);
-    return n;
-  }
+  int output_columns_read() const override { return output_columns_read_; }
 
   const std::string& name() const { return name_; }
   //! Index of a named signal (-1 if none) and its value in a state z.
@@ -127,6 +123,7 @@ class BlockDiagram final : public Controller {
   double period_ = 0.01;
   std::vector<std::string> signal_names_;
   std::vector<std::pair<int, int>> vehicle_sources_;  //!< (signal, vehicle output index)
+  int output_columns_read_ = 0;                       //!< one past the highest vehicle output index
   std::vector<std::pair<int, Command>> commands_;     //!< (signal, schedule)
   std::vector<Block> blocks_;                         //!< in evaluation order
   std::vector<OutputMap> outputs_;
