@@ -1,7 +1,8 @@
-// Unit tests of the input reader (io/config.hpp): units, ranges, hints, line numbers.
+// Unit tests of the input reader (io/config.hpp): units, ranges, hints, line numbers; field paths (io/overrides.hpp).
 #include <gtest/gtest.h>
 
 #include "fdyn/io/config.hpp"
+#include "fdyn/io/overrides.hpp"
 
 using namespace fdyn;
 
@@ -65,4 +66,41 @@ TEST(Config, Ranges) {
 TEST(Config, EditDistance) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(edit_distance("", "abc"), 3u);
+}
+
+// Field paths (io/overrides.hpp): the dotted and the bracket form of a list index, both walkers.
+TEST(FieldPath, SplitsDottedAndBracketForms) {
+  const auto a = split_field_path("initial.position_g[1]"), b = split_field_path("metrics.0.limit.max");
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a[2].key, "1");
+  EXPECT_TRUE(a[2].bracket);
+  ASSERT_EQ(b.size(), 4u);
+  EXPECT_EQ(b[1].key, "0");
+  EXPECT_FALSE(b[1].bracket);
+  for (const char* bad : {"", ".", "a.", ".a", "a..b", "a[", "a[]", "a[1]b", "[", "a[1"})
+    EXPECT_TRUE(split_field_path(bad).empty()) << "'" << bad << "'";
+  EXPECT_EQ(split_field_path("a[1][2]").size(), 3u);
+}
+
+TEST(FieldPath, FindsExistingFieldsOnly) {
+  const auto n = ConfigNode::parse_string("a: {b: [10, {c: 3}]}\nv: 1\n", "t.yaml");
+  EXPECT_EQ(find_field(n, "a.b[0]")->raw().Scalar(), "10");
+  EXPECT_EQ(find_field(n, "a.b.0")->raw().Scalar(), "10");
+  EXPECT_EQ(find_field(n, "a.b[1].c")->raw().Scalar(), "3");
+  EXPECT_EQ(find_field(n, "a.b.1.c")->raw().Scalar(), "3");
+  for (const char* missing : {"a.x", "a.b[2]", "a.b.2", "a.b[-1]", "a.b.x", "v.w", "a[0]", "a.b[1].c.d", "a..b"})
+    EXPECT_FALSE(find_field(n, missing).has_value()) << missing;
+}
+
+TEST(FieldPath, OverridesWithEitherIndexForm) {
+  const auto n = ConfigNode::parse_string("a: {b: [10, 20]}\n", "t.yaml");
+  apply_override(n, "a.b[1]", YAML::Node(21));
+  apply_override(n, "a.b.0", YAML::Node(11));
+  apply_override(n, "a.new.deep", YAML::Node(5));  // mappings on the way are created
+  EXPECT_EQ(find_field(n, "a.b[0]")->raw().Scalar(), "11");
+  EXPECT_EQ(find_field(n, "a.b[1]")->raw().Scalar(), "21");
+  EXPECT_EQ(find_field(n, "a.new.deep")->raw().Scalar(), "5");
+  EXPECT_NE(error_of([&] { apply_override(n, "a.b[2]", YAML::Node(1)); }).find("is a list of 2 items"), std::string::npos);
+  EXPECT_NE(error_of([&] { apply_override(n, "a[0]", YAML::Node(1)); }).find("is not a list"), std::string::npos);
+  EXPECT_NE(error_of([&] { apply_override(n, "a..b", YAML::Node(1)); }).find("is not a dotted field path"), std::string::npos);
 }

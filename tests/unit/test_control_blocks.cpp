@@ -214,6 +214,18 @@ TEST(ControlBlocks, TablesFromAnotherFileInTheirUnitsAndActuatorSaturation) {
   EXPECT_NEAR(c->signal(z, "t2"), 15.0, 1e-12);
   c->update(0.0, x, outputs(), z, u);
   EXPECT_EQ(c->signal(z, "act.saturated"), 1.0);
+  // A path the other file does not have: the file and the path are named.
+  std::ofstream(d.path() / "bad.yaml") << kHead
+                                       << "  - {name: t, type: lookup1d, input: V, table_from: {file: tables.yaml, path: trim.thet}}\n";
+  try {
+    (void)load_block_diagram_file(d.path() / "bad.yaml", probe);
+    ADD_FAILURE() << "a missing table_from path was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("table_from.path"), std::string::npos) << m;
+    EXPECT_NE(m.find("tables.yaml"), std::string::npos) << m;
+    EXPECT_NE(m.find("trim.thet"), std::string::npos) << m;
+  }
 }
 
 TEST(ControlBlocks, BadInputNamesTheFieldAndWhatWasExpected) {

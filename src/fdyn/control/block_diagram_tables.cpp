@@ -2,10 +2,9 @@
 //! the signals' units), function names, did-you-mean hints.
 #include <algorithm>
 #include <filesystem>
-#include <optional>
-#include <sstream>
 
 #include "fdyn/control/block_diagram_detail.hpp"
+#include "fdyn/io/overrides.hpp"
 
 namespace fdyn::detail {
 
@@ -47,17 +46,9 @@ std::pair<ConfigNode, std::vector<TableUnit>> lookup_table_node(const ConfigNode
   if (!std::filesystem::exists(file)) f["file"].fail("an existing file (no '" + file.string() + "')");
   auto it = files.find(file.string());
   if (it == files.end()) it = files.emplace(file.string(), ConfigNode::load_file(file)).first;
-  // Walk the keys with fresh handles: assigning one node handle to another would rewrite the
-  // cached file's content (the YAML library's node assignment), not move the handle.
-  std::optional<ConfigNode> node(it->second);
-  std::string path = f["path"].string(), key;
-  std::istringstream ks(path);
-  while (std::getline(ks, key, '.')) {
-    if (!node->is_map() || !node->has(key)) f["path"].fail("a path of keys in " + file.string() + " (no '" + key + "' in '" + path + "')");
-    ConfigNode next = (*node)[key];
-    node.reset();
-    node.emplace(next);
-  }
+  const std::string path = f["path"].string();
+  const auto node = find_field(it->second, path);
+  if (!node) f["path"].fail("a field path in " + file.string() + " (it has no field '" + path + "')");
   return {*node, u};
 }
 

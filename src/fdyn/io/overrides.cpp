@@ -1,36 +1,92 @@
 #include "fdyn/io/overrides.hpp"
 
-#include <cstdlib>
+#include <algorithm>
 
 #include "fdyn/io/errors.hpp"
 
 namespace fdyn {
 
+namespace {
+// A list index: digits only, at most 9 of them (no sign, no overflow).
+std::optional<std::size_t> list_index(const std::string& key) {
+  if (key.empty() || key.size() > 9 || key.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return static_cast<std::size_t>(std::stoul(key));
+}
+}  // namespace
+
+std::vector<FieldPathStep> split_field_path(std::string_view path) {
+  std::vector<FieldPathStep> steps;
+  std::size_t i = 0;
+  if (path.empty()) return {};
+  while (i <= path.size()) {
+    if (i < path.size() && path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string_view::npos || close == i + 1) return {};
+      steps.push_back({std::string(path.substr(i + 1, close - i - 1)), true});
+      i = close + 1;
+    } else {
+      const std::size_t end = std::min(path.find_first_of(".[", i), path.size());
+      if (end == i) return {};  // an empty key
+      steps.push_back({std::string(path.substr(i, end - i)), false});
+      i = end;
+    }
+    if (i == path.size()) break;
+    if (path[i] == '.') {
+      ++i;
+      if (i == path.size()) return {};  // a trailing '.'
+    } else if (path[i] != '[') {
+      return {};  // "a[1]b"
+    }
+  }
+  return steps;
+}
+
+std::optional<ConfigNode> find_field(const ConfigNode& root, std::string_view path) {
+  const auto steps = split_field_path(path);
+  if (steps.empty()) return std::nullopt;
+  // Never assign one ConfigNode to another: YAML::Node assignment overwrites the referenced node.
+  // Each step constructs the next node afresh (optional::emplace).
+  std::optional<ConfigNode> cur;
+  cur.emplace(root);
+  for (const auto& st : steps) {
+    if (cur->is_sequence()) {
+      const auto k = list_index(st.key);
+      const auto items = cur->items();
+      if (!k || *k >= items.size()) return std::nullopt;
+      cur.emplace(items[*k]);
+    } else {
+      if (st.bracket || !cur->is_map() || !cur->has(st.key)) return std::nullopt;
+      cur.emplace((*cur)[st.key]);
+    }
+  }
+  return cur;
+}
+
 // YAML::Node has reference semantics: the copy `cur` walks and changes the tree `root` holds.
 void apply_override(const ConfigNode& root, const std::string& path, const YAML::Node& value, const std::string& label) {
-  YAML::Node cur = root.raw();
-  std::size_t start = 0;
-  std::string done;
   const std::string at = root.file().string() + ": " + label + ": ";
-  while (true) {
-    const std::size_t dot = path.find('.', start);
-    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (key.empty()) throw InputError(at + "'" + path + "' is not a dotted field path");
-    const bool last = dot == std::string::npos;
+  const auto steps = split_field_path(path);
+  if (steps.empty()) throw InputError(at + "'" + path + "' is not a dotted field path");
+  YAML::Node cur = root.raw();
+  std::string done;
+  for (std::size_t n = 0; n < steps.size(); ++n) {
+    const std::string& key = steps[n].key;
+    const bool last = n + 1 == steps.size();
     if (cur.IsSequence()) {
-      char* end = nullptr;
-      const long idx = std::strtol(key.c_str(), &end, 10);
-      if (!end || *end != '\0' || idx < 0 || static_cast<std::size_t>(idx) >= cur.size())
+      const auto idx = list_index(key);
+      if (!idx || *idx >= cur.size())
         throw InputError(at + "field '" + done + "' is a list of " + std::to_string(cur.size()) +
                          " items; expected an index in 0.." + std::to_string(static_cast<long>(cur.size()) - 1) +
                          ", got '" + key + "'");
       if (last) {
-        cur[static_cast<std::size_t>(idx)] = value;
+        cur[*idx] = value;
         return;
       }
-      YAML::Node next = cur[static_cast<std::size_t>(idx)];
+      YAML::Node next = cur[*idx];
       cur.reset(next);
     } else {
+      if (steps[n].bracket)
+        throw InputError(at + "field '" + done + "' is not a list; cannot set '" + path + "'");
       if (!cur.IsMap() && !cur.IsNull())
         throw InputError(at + "field '" + done + "' is a value, not a mapping; cannot set '" + path + "'");
       if (last) {
@@ -42,7 +98,6 @@ void apply_override(const ConfigNode& root, const std::string& path, const YAML:
       cur.reset(next);
     }
     done += (done.empty() ? "" : ".") + key;
-    start = dot + 1;
   }
 }
 

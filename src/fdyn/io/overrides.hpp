@@ -4,7 +4,9 @@
 //! Python module's `overrides` give them. The changed tree is then validated like the file's own
 //! values (units, ranges, unknown fields).
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -12,11 +14,24 @@
 
 namespace fdyn {
 
+//! One step of a dotted field path: a mapping key, or a list index written as a key ("a.2.b") or
+//! in brackets ("a[2].b").
+struct FieldPathStep {
+  std::string key;
+  bool bracket = false;  //!< written as [index]
+};
+//! Splits a field path into its steps; an empty vector for a malformed path (an empty key, an
+//! unclosed or empty bracket, a bracket not followed by '.', '[' or the end).
+std::vector<FieldPathStep> split_field_path(std::string_view path);
+//! The node at a field path below `root` ("a.b.c", "a.2.b", "a[2].b"); nullopt when the path is
+//! malformed or a step does not exist (no such key, an index past the list's end).
+std::optional<ConfigNode> find_field(const ConfigNode& root, std::string_view path);
+
 //! {"dotted.field.path", value} pairs, applied in the order given.
 using Overrides = std::vector<std::pair<std::string, YAML::Node>>;
 
-//! Sets `value` at the dotted `path` of `root` (a list item by its index; missing mappings on the
-//! way are created). `label` names the source in messages ("overrides", "--set"). Throws
+//! Sets `value` at the dotted `path` of `root` (a list item by its index, "a.2" or "a[2]"; missing
+//! mappings on the way are created). `label` names the source in messages ("overrides", "--set"). Throws
 //! InputError naming the file and the field for a path that does not fit the file's structure.
 void apply_override(const ConfigNode& root, const std::string& path, const YAML::Node& value,
                     const std::string& label = "overrides");

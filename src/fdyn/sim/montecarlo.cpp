@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "fdyn/io/errors.hpp"
+#include "fdyn/io/overrides.hpp"
 #include "fdyn/sim/counter_rng.hpp"
 #include "fdyn/sim/scenario_files.hpp"
 
@@ -113,7 +114,7 @@ Dispersion read_field(const ConfigNode& f, const ConfigNode& scenario_root) {
     d.path = path.substr(dot + 1);
     target.emplace(ConfigNode::load_file(d.file));
   }
-  const auto node = find_path(*target, d.path);
+  const auto node = find_field(*target, d.path);
   if (!node) pn.fail("the path of a numeric field of " + d.file.string() + " (it has no field '" + d.path + "')");
   if (!node->is_scalar())
     pn.fail("the path of a numeric field of " + d.file.string() + " ('" + d.path + "' at " + node->where() +
@@ -161,38 +162,6 @@ Dispersion read_field(const ConfigNode& f, const ConfigNode& scenario_root) {
 
 }  // namespace
 
-std::optional<ConfigNode> find_path(const ConfigNode& n, std::string_view path) {
-  // Never assign one ConfigNode to another: YAML::Node assignment overwrites the referenced node.
-  // Each step constructs the next node afresh (optional::emplace).
-  std::optional<ConfigNode> cur;
-  cur.emplace(n);
-  std::size_t i = 0;
-  while (i < path.size()) {
-    if (path[i] == '.') {
-      ++i;
-      continue;
-    }
-    if (path[i] == '[') {
-      const std::size_t close = path.find(']', i);
-      if (close == std::string_view::npos || !cur->is_sequence()) return std::nullopt;
-      const std::string num(path.substr(i + 1, close - i - 1));
-      if (num.empty() || num.size() > 9 || num.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
-      const std::size_t k = std::stoul(num);
-      const auto items = cur->items();
-      if (k >= items.size()) return std::nullopt;
-      cur.emplace(items[k]);
-      i = close + 1;
-      continue;
-    }
-    const std::size_t end = path.find_first_of(".[", i);
-    const std::string key(path.substr(i, end == std::string_view::npos ? std::string_view::npos : end - i));
-    if (!cur->is_map() || !cur->has(key)) return std::nullopt;
-    cur.emplace((*cur)[key]);
-    i = end == std::string_view::npos ? path.size() : end;
-  }
-  return cur;
-}
-
 ConfigNode load_file_with_edits(const fs::path& file, const ConfigEdits& edits) {
   ConfigNode root = ConfigNode::load_file(file);
   std::error_code ec;
@@ -200,7 +169,7 @@ ConfigNode load_file_with_edits(const fs::path& file, const ConfigEdits& edits) 
   for (const auto& e : edits) {
     std::error_code ec2;
     if (fs::weakly_canonical(e.file, ec2) != me) continue;
-    const auto n = find_path(root, e.path);
+    const auto n = find_field(root, e.path);
     if (!n || !n->is_scalar())
       throw InputError(file.string() + ": field '" + e.path + "': expected a single value there to change, found " +
                        (n ? std::string("a list or mapping") : std::string("no such field")));

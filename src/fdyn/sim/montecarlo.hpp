@@ -52,8 +52,6 @@ using ConfigEdits = std::vector<ConfigEdit>;
 //! Parses `file` and applies the edits addressed to it (files compared by canonical path).
 //! Error (InputError): an edit's path is not a single value of the file.
 ConfigNode load_file_with_edits(const std::filesystem::path& file, const ConfigEdits& edits);
-//! The node at a dotted path below `n` ("a.b[2].c"); nullopt when there is none.
-std::optional<ConfigNode> find_path(const ConfigNode& n, std::string_view path);
 
 struct Dispersion {
   enum class Kind { normal, uniform, truncated_normal, list, sequence, seed };
