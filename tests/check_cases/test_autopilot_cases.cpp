@@ -383,5 +383,34 @@ TEST(AutopilotCases, ScenarioStepPolicyIsConverged) {
   EXPECT_GE(compared, 5);
 }
 
+// The same policy on the paper's law in the spirals (case 4: the case whose speed errors move
+// most with the step): every metric with a stated limit within 0.5 % of that limit of an RK4 2.5 ms
+// run, the others within 2 % + 0.05 in their unit (saturation time, ranges; they count samples at
+// a limit, so a sample more or less moves them by 0.01 s). The step-policy table
+// (bench/step_policy.py) gives the full spread.
+TEST(AutopilotPaperLaw, ScenarioStepPolicyHoldsInTheSpirals) {
+  Scenario s = load_scenario(kDir / "tiltrotor_case4_spirals.yaml");
+  ASSERT_EQ(s.run.integrator.method, IntegratorSettings::Method::rk5);
+  const CaseRun& c = run_case("tiltrotor_case4_spirals.yaml");
+  s.run.integrator.method = IntegratorSettings::Method::rk4;
+  s.run.integrator.step = 0.0025;
+  const RunResult fine = simulate(*s.vehicle, s.environment, s.x0, s.u0, s.controllers, s.run);
+  ASSERT_TRUE(fine.stop_reason.empty()) << fine.stop_reason;
+  const nlohmann::json mf = compute_metrics(s.metrics, fine.history);
+  int limited = 0;
+  for (const auto& [name, m] : mf.items()) {
+    const double b = m["value"].get<double>(), a = c.metrics[name]["value"].get<double>();
+    double lim = 0.0;
+    for (const char* k : {"limit_max", "limit_min"})
+      if (m.contains(k)) lim = std::max(lim, std::abs(m[k].get<double>()));
+    const double tol = lim > 0 ? 0.005 * lim : 0.05 + 0.02 * std::abs(b);
+    EXPECT_NEAR(a, b, tol) << name;
+    std::printf("  %s: %.6g against %.6g (difference %.2g, %s)\n", name.c_str(), a, b, std::abs(a - b),
+                lim > 0 ? (std::to_string(100 * std::abs(a - b) / lim) + " % of the limit").c_str() : "no limit");
+    limited += lim > 0 ? 1 : 0;
+  }
+  EXPECT_GE(limited, 4);
+}
+
 }  // namespace
 }  // namespace fdyn
