@@ -357,6 +357,19 @@ TEST(AutopilotPaperLaw, SpiralsAndHoverClimb) {
   EXPECT_NEAR(value_at(c5.h, "y_g", 65.0) - 30.0, 90.0, 3.0);
 }
 
+// The metrics of a shipped case flown again with RK4 at 2.5 ms (four steps per 10 ms controller
+// period), the reference of the step-policy tests. The case itself must use RK5 at 10 ms.
+nlohmann::json metrics_at_rk4_2_5ms(const std::string& file) {
+  Scenario s = load_scenario(kDir / file);
+  EXPECT_EQ(s.run.integrator.method, IntegratorSettings::Method::rk5) << file;
+  EXPECT_NEAR(s.run.integrator.step, 0.01, 1e-12) << file;
+  s.run.integrator.method = IntegratorSettings::Method::rk4;
+  s.run.integrator.step = 0.0025;
+  const RunResult fine = simulate(*s.vehicle, s.environment, s.x0, s.u0, s.controllers, s.run);
+  EXPECT_TRUE(fine.stop_reason.empty()) << fine.stop_reason;
+  return compute_metrics(s.metrics, fine.history);
+}
+
 // Step convergence of the scenarios' integration policy (RK5 10 ms = one step per 10 ms controller
 // period, 7.9 steps per revolution at 80 rad/s): case 5 (hover, then climb) flown again with RK4 at
 // 2.5 ms (four steps per controller period; a 4th-order error 256x below that of RK4 at 10 ms, an
@@ -364,15 +377,8 @@ TEST(AutopilotPaperLaw, SpiralsAndHoverClimb) {
 // metric's unit: m, m/s, deg, kW) plus 1e-4 relative, far inside the limits the metrics are judged
 // by (0.5 m, 1 m/s). The largest difference of each metric is printed.
 TEST(AutopilotCases, ScenarioStepPolicyIsConverged) {
-  Scenario s = load_scenario(kDir / "tiltrotor_case5_hover_climb_extended.yaml");
-  ASSERT_EQ(s.run.integrator.method, IntegratorSettings::Method::rk5);
-  ASSERT_NEAR(s.run.integrator.step, 0.01, 1e-12);
   const CaseRun& c = run_case("tiltrotor_case5_hover_climb_extended.yaml");
-  s.run.integrator.method = IntegratorSettings::Method::rk4;
-  s.run.integrator.step = 0.0025;
-  const RunResult fine = simulate(*s.vehicle, s.environment, s.x0, s.u0, s.controllers, s.run);
-  ASSERT_TRUE(fine.stop_reason.empty()) << fine.stop_reason;
-  const nlohmann::json mf = compute_metrics(s.metrics, fine.history);
+  const nlohmann::json mf = metrics_at_rk4_2_5ms("tiltrotor_case5_hover_climb_extended.yaml");
   int compared = 0;
   for (const auto& [name, m] : c.metrics.items()) {
     const double a = m["value"].get<double>(), b = mf[name]["value"].get<double>();
@@ -389,14 +395,8 @@ TEST(AutopilotCases, ScenarioStepPolicyIsConverged) {
 // a limit, so a sample more or less moves them by 0.01 s). The step-policy table
 // (bench/step_policy.py) gives the full spread.
 TEST(AutopilotPaperLaw, ScenarioStepPolicyHoldsInTheSpirals) {
-  Scenario s = load_scenario(kDir / "tiltrotor_case4_spirals.yaml");
-  ASSERT_EQ(s.run.integrator.method, IntegratorSettings::Method::rk5);
   const CaseRun& c = run_case("tiltrotor_case4_spirals.yaml");
-  s.run.integrator.method = IntegratorSettings::Method::rk4;
-  s.run.integrator.step = 0.0025;
-  const RunResult fine = simulate(*s.vehicle, s.environment, s.x0, s.u0, s.controllers, s.run);
-  ASSERT_TRUE(fine.stop_reason.empty()) << fine.stop_reason;
-  const nlohmann::json mf = compute_metrics(s.metrics, fine.history);
+  const nlohmann::json mf = metrics_at_rk4_2_5ms("tiltrotor_case4_spirals.yaml");
   int limited = 0;
   for (const auto& [name, m] : mf.items()) {
     const double b = m["value"].get<double>(), a = c.metrics[name]["value"].get<double>();

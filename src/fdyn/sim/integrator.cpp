@@ -69,8 +69,7 @@ void Integrator::rk4_step(const OdeFunction& f, double t, double h, Vec& x) {
   ++stats_.steps;
 }
 
-void Integrator::rk5_step(const OdeFunction& f, double t, double h, Vec& x) {
-  f(t, x, k1_);
+void Integrator::dp_stages(const OdeFunction& f, double t, double h, const Vec& x) {
   xt_ = x + h * a21 * k1_;
   f(t + c2 * h, xt_, k2_);
   xt_ = x + h * (a31 * k1_ + a32 * k2_);
@@ -81,7 +80,13 @@ void Integrator::rk5_step(const OdeFunction& f, double t, double h, Vec& x) {
   f(t + c5 * h, xt_, k5_);
   xt_ = x + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
   f(t + h, xt_, k6_);
-  x += h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
+  xn_ = x + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
+}
+
+void Integrator::rk5_step(const OdeFunction& f, double t, double h, Vec& x) {
+  f(t, x, k1_);
+  dp_stages(f, t, h, x);
+  x = xn_;
   stats_.evaluations += 6;
   ++stats_.steps;
 }
@@ -113,17 +118,7 @@ void Integrator::advance(const OdeFunction& f, double t0, double t1, Vec& x,
       h = t1 - t;
       last = true;
     }
-    xt_ = x + h * a21 * k1_;
-    f(t + c2 * h, xt_, k2_);
-    xt_ = x + h * (a31 * k1_ + a32 * k2_);
-    f(t + c3 * h, xt_, k3_);
-    xt_ = x + h * (a41 * k1_ + a42 * k2_ + a43 * k3_);
-    f(t + c4 * h, xt_, k4_);
-    xt_ = x + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
-    f(t + c5 * h, xt_, k5_);
-    xt_ = x + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
-    f(t + h, xt_, k6_);
-    xn_ = x + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
+    dp_stages(f, t, h, x);
     f(t + h, xn_, k7_);
     stats_.evaluations += 6;
     err_ = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);

@@ -53,6 +53,8 @@ class Integrator {
  private:
   void rk4_step(const OdeFunction& f, double t, double h, Vec& x);
   void rk5_step(const OdeFunction& f, double t, double h, Vec& x);
+  //! Stages 2..6 of Dormand-Prince from k1_ = f(t, x) into k2_..k6_; xn_ = the 5th-order solution.
+  void dp_stages(const OdeFunction& f, double t, double h, const Vec& x);
   IntegratorSettings s_;
   IntegrationStats stats_;
   double h_next_;  // dopri5 step carried between calls
