@@ -22,9 +22,9 @@ int main(int argc, char** argv) {
                                     "tiltrotor_case3_turns.yaml", "tiltrotor_case4_spirals.yaml",
                                     "tiltrotor_case5_hover_climb.yaml"};
   if (argc > 1) cases = {argv[1]};
+  const IntegratorSettings policy = load_scenario(dir / cases.front()).run.integrator;
   std::printf("| case | simulated [s] | individual blades (%s %g ms): wall [s] | RTF | revolution average (rk4 10 ms): wall [s] | RTF |\n",
-              to_string(load_scenario(dir / cases.front()).run.integrator.method),
-              1e3 * load_scenario(dir / cases.front()).run.integrator.step);
+              to_string(policy.method), 1e3 * policy.step);
   std::printf("|---|---|---|---|---|---|\n");
   for (const auto& c : cases) {
     const Scenario s = load_scenario(dir / c);

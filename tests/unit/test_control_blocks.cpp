@@ -51,9 +51,10 @@ struct Diagram {
 
 Vec outputs() { return Vec::Zero(kStandardOutputCount); }
 
-void expect_error(const std::string& yaml, const std::string& fragment, const char* ov = nullptr) {
+void expect_error(const std::string& yaml, const std::string& fragment, const char* ov = nullptr,
+                  const std::string& file = "bad.yaml") {
   try {
-    Diagram r(yaml, outputs(), ov, "bad.yaml");
+    Diagram r(yaml, outputs(), ov, file);
     ADD_FAILURE() << "no error for:\n" << yaml;
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
@@ -214,18 +215,10 @@ TEST(ControlBlocks, TablesFromAnotherFileInTheirUnitsAndActuatorSaturation) {
   EXPECT_NEAR(c->signal(z, "t2"), 15.0, 1e-12);
   c->update(0.0, x, outputs(), z, u);
   EXPECT_EQ(c->signal(z, "act.saturated"), 1.0);
-  // A path the other file does not have: the file and the path are named.
-  std::ofstream(d.path() / "bad.yaml") << kHead
-                                       << "  - {name: t, type: lookup1d, input: V, table_from: {file: tables.yaml, path: trim.thet}}\n";
-  try {
-    (void)load_block_diagram_file(d.path() / "bad.yaml", probe);
-    ADD_FAILURE() << "a missing table_from path was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("table_from.path"), std::string::npos) << m;
-    EXPECT_NE(m.find("tables.yaml"), std::string::npos) << m;
-    EXPECT_NE(m.find("trim.thet"), std::string::npos) << m;
-  }
+  // A path the other file does not have: the field, the file and the path are named.
+  const std::string bad = kHead + "  - {name: t, type: lookup1d, input: V, table_from: {file: tables.yaml, path: trim.thet}}\n";
+  for (const char* fragment : {"table_from.path", "tables.yaml", "trim.thet"})
+    expect_error(bad, fragment, nullptr, (d.path() / "bad.yaml").string());
 }
 
 TEST(ControlBlocks, BadInputNamesTheFieldAndWhatWasExpected) {

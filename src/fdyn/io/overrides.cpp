@@ -15,10 +15,10 @@ std::optional<std::size_t> list_index(const std::string& key) {
 }  // namespace
 
 std::vector<FieldPathStep> split_field_path(std::string_view path) {
+  if (path.empty()) return {};
   std::vector<FieldPathStep> steps;
   std::size_t i = 0;
-  if (path.empty()) return {};
-  while (i <= path.size()) {
+  for (;;) {
     if (i < path.size() && path[i] == '[') {
       const std::size_t close = path.find(']', i);
       if (close == std::string_view::npos || close == i + 1) return {};
