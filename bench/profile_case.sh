@@ -18,7 +18,10 @@ if [[ -n ${PROFILE_CALLGRIND:-} ]]; then
   cp "$PROFILE_CALLGRIND" "$work/cg.out"
   mkdir -p "$work/run" && cp "${PROFILE_RUN_DIR:?PROFILE_RUN_DIR needed with PROFILE_CALLGRIND}/summary.json" "$work/run/"
 else
-  valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" "$fdyn" run -q "$scen" -o "$work/run" >/dev/null 2>&1
+  # Exit 5 (a metric outside its stated limit) is a finished run: profile it like any other.
+  rc=0
+  valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" "$fdyn" run -q "$scen" -o "$work/run" >/dev/null 2>&1 || rc=$?
+  if [[ $rc -ne 0 && $rc -ne 5 ]]; then echo "profile_case.sh: fdyn run failed (exit $rc)" >&2; exit "$rc"; fi
   if [[ -n ${KEEP_PROFILE:-} ]]; then mkdir -p "$KEEP_PROFILE" && cp -r "$work/cg.out" "$work/run" "$KEEP_PROFILE/"; fi
 fi
 callgrind_annotate --inclusive=yes --threshold=100 "$work/cg.out" >"$work/incl.txt" 2>/dev/null

@@ -56,6 +56,29 @@ TEST(TiltrotorModel, CheapOutputsEqualTheFullOutputsColumns) {
   for (int i = 0; i < v->cheap_output_count(); ++i) EXPECT_EQ(y_std(i), y_full(i)) << v->outputs()[i].name;
 }
 
+// Reference: the central difference of the tensor itself, (J(d + h) - J(d - h)) / 2h with h = 1e-5 rad
+// (truncation ~ h^2 |d3J/dd3|/6 ~ 1e-8, round-off ~ 1e-16 |J| / h ~ 1e-7 kg m^2/rad); the exact
+// derivative must agree to 1e-6 kg m^2/rad in every element, across the nacelle range.
+TEST(TiltrotorModel, InertiaRateIsTheDerivativeOfTheTensor) {
+  const auto& v = averaged();
+  const double h = 1e-5;
+  for (double d : {0.0, 0.3, 0.8, 1.2, 0.5 * kPi}) {
+    Vec3 cg, cgp, cgm;
+    Mat3 J, Jp, Jm, dJ;
+    v.mass_at(d, cg, J, &dJ);
+    v.mass_at(d + h, cgp, Jp);
+    v.mass_at(d - h, cgm, Jm);
+    const Mat3 fd = (Jp - Jm) / (2.0 * h);
+    EXPECT_GT(fd.cwiseAbs().maxCoeff(), 10.0);  // the nacelles do move the inertia
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) EXPECT_NEAR(dJ(i, j), fd(i, j), 1e-6) << "delta " << d << " (" << i << "," << j << ")";
+    Vec3 cg2;
+    Mat3 J2;
+    v.mass_at(d, cg2, J2);
+    EXPECT_EQ(J2, J);  // the derivative does not change the tensor
+  }
+}
+
 TEST(TiltrotorModel, MassPropertiesFollowTheNacelles) {
   const auto& v = averaged();
   Vec3 cg;

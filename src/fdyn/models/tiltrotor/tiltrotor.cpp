@@ -14,8 +14,6 @@
 namespace fdyn {
 
 namespace {
-//! Step of the central difference giving dJ/d delta [rad].
-constexpr double kInertiaDiffStep = 1e-4;
 //! Rotor speed below which the available torque is capped (avoids P/Omega -> infinity) [rad/s].
 constexpr double kMinGovernedSpeed = 1.0;
 //! Channels of the airframe control surfaces, in the order of the deflection array.
@@ -81,22 +79,38 @@ void TiltrotorVehicle::fill_nacelle_end(double delta, NacelleEnd& c) const {
   c.omega_ref = p_.speed_schedule(delta);
 }
 
-void TiltrotorVehicle::mass_at(double delta, Vec3& cg_b, Mat3& J) const {
+void TiltrotorVehicle::mass_at(double delta, Vec3& cg_b, Mat3& J, Mat3* dJ_ddelta) const {
   // Structural origin = CG at delta = 0, where J = inertia_airplane ([paper]).
   Vec3 shift = Vec3::Zero();
   Mat3 JO = p_.inertia_airplane;  // about the structural origin, updated for the moving nacelles
-  const Vec3 a(std::cos(delta), std::sin(delta), 0.0);
+  const double cd = std::cos(delta), sd = std::sin(delta);
+  const Vec3 a(cd, sd, 0.0);
   // The nacelle's own inertia is the same on both sides; the delta = 0 terms are constants.
   const Mat3 In = p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a * a.transpose();
+  std::array<Vec3, 2> r_of;
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? -1.0 : 1.0;
     const Vec3 pivot(p_.pivot_right_b.x(), p_.pivot_right_b.y(), s * p_.pivot_right_b.z());
     const Vec3 r = pivot + p_.nacelle_cg_arm * a;
+    r_of[side] = r;
     shift += p_.nacelle_mass * (r - nacelle_r0_[side]);
     JO += point_inertia(p_.nacelle_mass, r) - nacelle_point0_[side] + In - nacelle_own0_;
   }
   cg_b = shift / p_.mass;
   J = JO - point_inertia(p_.mass, cg_b);
+  if (!dJ_ddelta) return;
+  // d/d delta of the same terms: a' = (-sin, cos, 0), r' = L a', cg' = sum m r' / M, and
+  // d(m (|r|^2 I - r r^T)) = m (2 r.r' I - r' r^T - r r'^T).
+  const Vec3 da(-sd, cd, 0.0);
+  const Vec3 dr = p_.nacelle_cg_arm * da;
+  auto d_point = [](double m, const Vec3& r, const Vec3& d) {
+    return Mat3(m * (2.0 * r.dot(d) * Mat3::Identity() - d * r.transpose() - r * d.transpose()));
+  };
+  const Mat3 dIn = (p_.nacelle_I_axial - p_.nacelle_I_trans) * (da * a.transpose() + a * da.transpose());
+  Mat3 dJ = Mat3::Zero();
+  for (int side = 0; side < 2; ++side) dJ += d_point(p_.nacelle_mass, r_of[side], dr) + dIn;
+  const Vec3 dcg = 2.0 * p_.nacelle_mass * dr / p_.mass;
+  *dJ_ddelta = dJ - d_point(p_.mass, cg_b, dcg);
 }
 
 void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Environment& env, TiltrotorEval& e,
@@ -120,21 +134,24 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
                                                            : nullptr;
   Vec3 cg;
   Mat3 J;
+  Mat3 dJ_ddelta = Mat3::Zero();
   if (end) {
     cg = end->cg_b;
     J = end->J;
   } else {
-    mass_at(delta, cg, J);
+    // (nacelles at rest, the usual case at the ends: dJ/dt = 0 exactly, no derivative needed)
+    mass_at(delta, cg, J, e.delta_dot != 0.0 ? &dJ_ddelta : nullptr);
   }
   e.cg_b = cg;
   e.mp.mass = p_.mass;
   e.mp.inertia = J;
-  if (e.delta_dot != 0.0) {  // (nacelles at rest, the usual case: dJ/dt = 0 exactly, skip the difference)
-    Vec3 cg_p, cg_m;
-    Mat3 Jp, Jm;
-    mass_at(delta + kInertiaDiffStep, cg_p, Jp);
-    mass_at(delta - kInertiaDiffStep, cg_m, Jm);
-    e.mp.inertia_rate = (Jp - Jm) / (2.0 * kInertiaDiffStep) * e.delta_dot;
+  if (e.delta_dot != 0.0) {
+    if (end) {  // leaving an end: the derivative of the tensor cached there
+      Vec3 cg_end;
+      Mat3 J_end;
+      mass_at(delta, cg_end, J_end, &dJ_ddelta);
+    }
+    e.mp.inertia_rate = dJ_ddelta * e.delta_dot;
   } else {
     e.mp.inertia_rate = Mat3::Zero();
   }

@@ -127,8 +127,9 @@ class TiltrotorVehicle final : public Vehicle {
   const TiltrotorParams& params() const { return p_; }
   //! Full evaluation; xdot may be null.
   void evaluate(double t, const Vec& x, const Vec& u, const Environment& env, TiltrotorEval& e, double* xdot) const;
-  //! CG [m, structural frame] and inertia tensor about it at nacelle angle delta.
-  void mass_at(double delta, Vec3& cg_b, Mat3& J) const;
+  //! CG [m, structural frame] and inertia tensor about it [kg m^2] at nacelle angle delta [rad];
+  //! with dJ_ddelta set also the exact derivative of that tensor [kg m^2/rad].
+  void mass_at(double delta, Vec3& cg_b, Mat3& J, Mat3* dJ_ddelta = nullptr) const;
   int rotor_state_size() const { return n_rotor_; }
 
  private:
