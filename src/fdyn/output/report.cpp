@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -81,10 +82,28 @@ std::string now_utc() {
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read the report template " + p.string());
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::error_code ec;
+  const auto size = fs::file_size(p, ec);
+  if (!in || ec) throw std::runtime_error("cannot read the report template " + p.string());
+  std::string text(static_cast<std::size_t>(size), '\0');  // read in one piece (the page is large)
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.gcount() != static_cast<std::streamsize>(text.size()))
+    throw std::runtime_error("cannot read the report template " + p.string());
+  return text;
+}
+
+//! The template and the position of its data marker.
+struct PageTemplate {
+  std::string html;
+  std::size_t marker = 0;
+};
+PageTemplate load_template(const ReportOptions& opt) {
+  const fs::path tpl = opt.template_file.empty() ? report_template_path() : opt.template_file;
+  PageTemplate t{read_file(tpl), 0};
+  t.marker = t.html.find(kDataMarker);
+  if (t.marker == std::string::npos)
+    throw std::runtime_error("the report template " + tpl.string() + " has no data marker (rebuild the viewer)");
+  return t;
 }
 
 fs::path exe_dir() {
@@ -120,7 +139,17 @@ fs::path report_template_path() {
 
 std::string report_data_json(const std::vector<ReportRun>& runs, const nlohmann::json& summary,
                              const ReportOptions& opt) {
-  std::string out = "{\"title\":";
+  // Room for every number at its longest (the numbers are written into the string in place:
+  // without it, the string would copy itself each time it outgrew its capacity).
+  std::size_t room = 4096;
+  for (const auto& r : runs)
+    if (r.history) {
+      const std::size_t n = r.history->rows(), cap = opt.max_points > 1 ? std::min(n, opt.max_points + 1) : n;
+      room += (cap + 1) * r.history->cols() * (kNumberBufferSize + 1) + 64 * r.history->cols();
+    }
+  std::string out;
+  out.reserve(room);
+  out = "{\"title\":";
   append_json_string(out, opt.title.empty() ? std::string("fdyn report") : opt.title);
   out += ",\"subtitle\":";
   append_json_string(out, opt.subtitle);
@@ -161,19 +190,27 @@ std::string report_data_json(const std::vector<ReportRun>& runs, const nlohmann:
 
 std::string render_report_html(const std::vector<ReportRun>& runs, const nlohmann::json& summary,
                                const ReportOptions& opt) {
-  const fs::path tpl = opt.template_file.empty() ? report_template_path() : opt.template_file;
-  std::string html = read_file(tpl);
-  const auto pos = html.find(kDataMarker);
-  if (pos == std::string::npos)
-    throw std::runtime_error("the report template " + tpl.string() + " has no data marker (rebuild the viewer)");
-  html.replace(pos, std::char_traits<char>::length(kDataMarker), report_data_json(runs, summary, opt));
+  const PageTemplate t = load_template(opt);
+  const std::string data = report_data_json(runs, summary, opt);
+  const std::size_t after = t.marker + std::char_traits<char>::length(kDataMarker);
+  std::string html;
+  html.reserve(t.html.size() + data.size());
+  html.append(t.html, 0, t.marker).append(data).append(t.html, after, std::string::npos);
   return html;
 }
 
 void write_study_report(OutputDir& out, const std::vector<ReportRun>& runs, const nlohmann::json& summary,
                         const ReportOptions& opt) {
-  const std::string html = render_report_html(runs, summary, opt);
-  out.write_text(opt.file_name, html);
+  // The page in three pieces straight to the file (the same text as render_report_html, without
+  // assembling a copy of the whole page first).
+  const PageTemplate t = load_template(opt);
+  const std::string data = report_data_json(runs, summary, opt);
+  const std::size_t after = t.marker + std::char_traits<char>::length(kDataMarker);
+  out.write(opt.file_name, [&](std::ostream& os) {
+    os.write(t.html.data(), static_cast<std::streamsize>(t.marker));
+    os.write(data.data(), static_cast<std::streamsize>(data.size()));
+    os.write(t.html.data() + after, static_cast<std::streamsize>(t.html.size() - after));
+  });
 }
 
 void write_report(OutputDir& out, const History& h, const nlohmann::json& summary, const ReportOptions& opt) {

@@ -12,6 +12,9 @@ namespace fdyn {
 namespace {
 // Relative tolerance for deciding that two event times coincide (avoids sliver steps).
 constexpr double kTimeEps = 1e-9;
+//! Rows of history reserved up front at most (the scenario loader caps a run's rows at
+//! RunLimits::rows; runs set up in code may ask for more and then grow as they go).
+constexpr double kMaxReservedRows = 2e6;
 
 std::string display_unit(const std::string& si) {
   if (si == "rad") return "deg";
@@ -48,6 +51,10 @@ RunResult simulate(const Vehicle& vehicle, const Environment& env, const Vec& x0
     h.columns.push_back({in.name, display_unit(in.unit), in.description});
   }
   std::vector<double> row(h.columns.size());
+  // All the rows at once: a growing history would copy itself (and fault in fresh pages) each time
+  // its capacity doubles; a run that stops early leaves the rest unused.
+  if (const double rows = std::floor(s.duration / s.output_period) + 2.0; rows > 0.0 && rows <= kMaxReservedRows)
+    h.data.reserve(static_cast<std::size_t>(rows) * h.columns.size());
 
   // The loop itself is the stepper's; the runner adds the history rows between its steps.
   Stepper st(VehiclePtr(VehiclePtr(), &vehicle), env, controllers, s.integrator);
