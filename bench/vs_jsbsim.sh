@@ -127,6 +127,13 @@ try:
     print(f"two rotors' loads alone (bench_rotor BM_RotorShipped, {b[0].get('label', '')}, no hub acceleration"
           f" response, median of {len(t)}): {rotor_us:.2f} us per evaluation = {100 * rotor_us / budget_us:.0f} %"
           " of the time per evaluation that matches JSBSim")
+    wall_us = 1e6 * wall / evals
+    rest = f"everything else (airframe, coupling, controller, integrator, start-up, output files): now {wall_us - rotor_us:.2f} us per evaluation; "
+    if budget_us > rotor_us:
+        rest += f"to match JSBSim it may take {budget_us - rotor_us:.2f} us ({(wall_us - rotor_us) / (budget_us - rotor_us):.1f}x less)"
+    else:
+        rest += "to match JSBSim nothing is left for it (the rotors alone take more)"
+    print(rest)
 except (OSError, KeyError, ValueError, IndexError):
     print("two rotors' loads alone: bench_rotor not built (scripts/build.sh builds it)")
 PY
