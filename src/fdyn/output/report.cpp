@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace fdyn {
 
@@ -188,28 +189,38 @@ std::string report_data_json(const std::vector<ReportRun>& runs, const nlohmann:
   return safe;
 }
 
+namespace {
+//! The page as three pieces: the template before its data marker, the data, the template after it.
+struct PagePieces {
+  PageTemplate t;
+  std::string data;
+  std::size_t after = 0;  //!< where the template resumes
+  std::string_view head() const { return std::string_view(t.html).substr(0, t.marker); }
+  std::string_view tail() const { return std::string_view(t.html).substr(after); }
+};
+PagePieces page_pieces(const std::vector<ReportRun>& runs, const nlohmann::json& summary, const ReportOptions& opt) {
+  PagePieces p{load_template(opt), report_data_json(runs, summary, opt), 0};
+  p.after = p.t.marker + std::char_traits<char>::length(kDataMarker);
+  return p;
+}
+}  // namespace
+
 std::string render_report_html(const std::vector<ReportRun>& runs, const nlohmann::json& summary,
                                const ReportOptions& opt) {
-  const PageTemplate t = load_template(opt);
-  const std::string data = report_data_json(runs, summary, opt);
-  const std::size_t after = t.marker + std::char_traits<char>::length(kDataMarker);
+  const PagePieces p = page_pieces(runs, summary, opt);
   std::string html;
-  html.reserve(t.html.size() + data.size());
-  html.append(t.html, 0, t.marker).append(data).append(t.html, after, std::string::npos);
+  html.reserve(p.head().size() + p.data.size() + p.tail().size());
+  html.append(p.head()).append(p.data).append(p.tail());
   return html;
 }
 
 void write_study_report(OutputDir& out, const std::vector<ReportRun>& runs, const nlohmann::json& summary,
                         const ReportOptions& opt) {
-  // The page in three pieces straight to the file (the same text as render_report_html, without
-  // assembling a copy of the whole page first).
-  const PageTemplate t = load_template(opt);
-  const std::string data = report_data_json(runs, summary, opt);
-  const std::size_t after = t.marker + std::char_traits<char>::length(kDataMarker);
+  // The same text as render_report_html, straight to the file (no copy of the whole page first).
+  const PagePieces p = page_pieces(runs, summary, opt);
   out.write(opt.file_name, [&](std::ostream& os) {
-    os.write(t.html.data(), static_cast<std::streamsize>(t.marker));
-    os.write(data.data(), static_cast<std::streamsize>(data.size()));
-    os.write(t.html.data() + after, static_cast<std::streamsize>(t.html.size() - after));
+    for (const std::string_view piece : {p.head(), std::string_view(p.data), p.tail()})
+      os.write(piece.data(), static_cast<std::streamsize>(piece.size()));
   });
 }
 

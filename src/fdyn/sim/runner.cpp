@@ -12,8 +12,8 @@ namespace fdyn {
 namespace {
 // Relative tolerance for deciding that two event times coincide (avoids sliver steps).
 constexpr double kTimeEps = 1e-9;
-//! Rows of history reserved up front at most (the scenario loader caps a run's rows at
-//! RunLimits::rows; runs set up in code may ask for more and then grow as they go).
+//! Rows of history reserved up front at most (the default of SizeLimits::rows, the scenario
+//! loader's cap; longer runs set up in code grow their history as they go).
 constexpr double kMaxReservedRows = 2e6;
 
 std::string display_unit(const std::string& si) {
