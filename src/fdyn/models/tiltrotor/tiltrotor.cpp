@@ -69,7 +69,7 @@ TiltrotorVehicle::TiltrotorVehicle(TiltrotorParams p) : p_(std::move(p)) {
 
 void TiltrotorVehicle::fill_nacelle_end(double delta, NacelleEnd& c) const {
   c.delta = delta;
-  mass_at(delta, c.cg_b, c.J);
+  mass_at(delta, c.cg_b, c.J, &c.dJ_ddelta);
   for (int i = 0; i < 2; ++i) {
     c.mount[i] = p_.mounting[i];
     c.mount[i].pivot_b -= c.cg_b;
@@ -132,29 +132,22 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   const NacelleEnd* end = delta == nacelle_end_[1].delta ? &nacelle_end_[1]
                           : delta == nacelle_end_[0].delta ? &nacelle_end_[0]
                                                            : nullptr;
+  // dJ/dt = dJ/d delta * d delta/dt; with the nacelles at rest (the usual case at the ends) it is 0
+  // exactly and the derivative is not needed.
+  const bool moving = e.delta_dot != 0.0;
   Vec3 cg;
-  Mat3 J;
-  Mat3 dJ_ddelta = Mat3::Zero();
+  Mat3 J, dJ_ddelta;
   if (end) {
     cg = end->cg_b;
     J = end->J;
+    dJ_ddelta = end->dJ_ddelta;
   } else {
-    // (nacelles at rest, the usual case at the ends: dJ/dt = 0 exactly, no derivative needed)
-    mass_at(delta, cg, J, e.delta_dot != 0.0 ? &dJ_ddelta : nullptr);
+    mass_at(delta, cg, J, moving ? &dJ_ddelta : nullptr);
   }
   e.cg_b = cg;
   e.mp.mass = p_.mass;
   e.mp.inertia = J;
-  if (e.delta_dot != 0.0) {
-    if (end) {  // leaving an end: the derivative of the tensor cached there
-      Vec3 cg_end;
-      Mat3 J_end;
-      mass_at(delta, cg_end, J_end, &dJ_ddelta);
-    }
-    e.mp.inertia_rate = dJ_ddelta * e.delta_dot;
-  } else {
-    e.mp.inertia_rate = Mat3::Zero();
-  }
+  e.mp.inertia_rate = moving ? Mat3(dJ_ddelta * e.delta_dot) : Mat3::Zero();
 
   // ---- controls and mixing -----------------------------------------------------------------
   auto cmd = [&](int i) { return std::clamp(u(i), p_.input_range[i][0], p_.input_range[i][1]); };

@@ -146,6 +146,7 @@ class TiltrotorVehicle final : public Vehicle {
     double delta = 0.0;                    //!< [rad]
     Vec3 cg_b = Vec3::Zero();              //!< mass_at()
     Mat3 J = Mat3::Identity();
+    Mat3 dJ_ddelta = Mat3::Zero();         //!< [kg m^2/rad] for leaving the end
     std::array<RotorMounting, 2> mount{};  //!< pivots from the CG
     std::array<MountingPose, 2> pose{};    //!< mounting_pose()
     double heli_gain = 0.0, omega_ref = 0.0;
