@@ -93,20 +93,6 @@ std::string read_file(const fs::path& p) {
   return text;
 }
 
-//! The template and the position of its data marker.
-struct PageTemplate {
-  std::string html;
-  std::size_t marker = 0;
-};
-PageTemplate load_template(const ReportOptions& opt) {
-  const fs::path tpl = opt.template_file.empty() ? report_template_path() : opt.template_file;
-  PageTemplate t{read_file(tpl), 0};
-  t.marker = t.html.find(kDataMarker);
-  if (t.marker == std::string::npos)
-    throw std::runtime_error("the report template " + tpl.string() + " has no data marker (rebuild the viewer)");
-  return t;
-}
-
 fs::path exe_dir() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
@@ -192,15 +178,19 @@ std::string report_data_json(const std::vector<ReportRun>& runs, const nlohmann:
 namespace {
 //! The page as three pieces: the template before its data marker, the data, the template after it.
 struct PagePieces {
-  PageTemplate t;
+  std::string html;        //!< the template
+  std::size_t marker = 0;  //!< where its data marker starts
   std::string data;
-  std::size_t after = 0;  //!< where the template resumes
-  std::string_view head() const { return std::string_view(t.html).substr(0, t.marker); }
-  std::string_view tail() const { return std::string_view(t.html).substr(after); }
+  std::string_view head() const { return std::string_view(html).substr(0, marker); }
+  std::string_view tail() const { return std::string_view(html).substr(marker + std::char_traits<char>::length(kDataMarker)); }
 };
 PagePieces page_pieces(const std::vector<ReportRun>& runs, const nlohmann::json& summary, const ReportOptions& opt) {
-  PagePieces p{load_template(opt), report_data_json(runs, summary, opt), 0};
-  p.after = p.t.marker + std::char_traits<char>::length(kDataMarker);
+  const fs::path tpl = opt.template_file.empty() ? report_template_path() : opt.template_file;
+  PagePieces p{read_file(tpl), 0, {}};
+  p.marker = p.html.find(kDataMarker);
+  if (p.marker == std::string::npos)
+    throw std::runtime_error("the report template " + tpl.string() + " has no data marker (rebuild the viewer)");
+  p.data = report_data_json(runs, summary, opt);
   return p;
 }
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "fdyn/io/config.hpp"
 #include "fdyn/io/errors.hpp"
 #include "fdyn/sim/stepper.hpp"
 
@@ -12,9 +13,6 @@ namespace fdyn {
 namespace {
 // Relative tolerance for deciding that two event times coincide (avoids sliver steps).
 constexpr double kTimeEps = 1e-9;
-//! Rows of history reserved up front at most (the default of SizeLimits::rows, the scenario
-//! loader's cap; longer runs set up in code grow their history as they go).
-constexpr double kMaxReservedRows = 2e6;
 
 std::string display_unit(const std::string& si) {
   if (si == "rad") return "deg";
@@ -53,7 +51,8 @@ RunResult simulate(const Vehicle& vehicle, const Environment& env, const Vec& x0
   std::vector<double> row(h.columns.size());
   // All the rows at once: a growing history would copy itself (and fault in fresh pages) each time
   // its capacity doubles; a run that stops early leaves the rest unused.
-  if (const double rows = std::floor(s.duration / s.output_period) + 2.0; rows > 0.0 && rows <= kMaxReservedRows)
+  // (at most the scenario loader's default cap of rows; longer runs set up in code grow as they go)
+  if (const double rows = std::floor(s.duration / s.output_period) + 2.0; rows > 0.0 && rows <= SizeLimits{}.rows)
     h.data.reserve(static_cast<std::size_t>(rows) * h.columns.size());
 
   // The loop itself is the stepper's; the runner adds the history rows between its steps.
