@@ -214,9 +214,6 @@ double RotorModel::flap_nu2(double omega) const {
   return 1.0 + p_.hinge_offset * inertia_.s_beta / inertia_.i_beta + p_.flap_spring / (inertia_.i_beta * w2);
 }
 
-int RotorModel::n_flap() const {
-  return p_.options.load_form == LoadForm::individual_blades ? p_.n_blades : 3;
-}
 int RotorModel::n_inflow() const {
   switch (p_.options.inflow) {
     case InflowModel::uniform:

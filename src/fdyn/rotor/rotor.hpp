@@ -199,7 +199,7 @@ class RotorModel {
   double flap_nu2(double omega) const;
 
   //! Number of flap degrees of freedom in the state: n_blades (individual) or 3 (average).
-  int n_flap() const;
+  int n_flap() const { return p_.options.load_form == LoadForm::individual_blades ? p_.n_blades : 3; }
   //! Number of inflow states used: uniform/Drees 1, Pitt-Peters 3, BEMT 0.
   int n_inflow() const;
   //! Size of the packed state vector: 2 * n_flap() + n_inflow().
