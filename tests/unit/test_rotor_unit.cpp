@@ -193,6 +193,29 @@ TEST(RotorUnit, LaneAtan2IsBitIdenticalToScalar) {
   expect_lane_atan2_is_scalar<2>(g);
 }
 
+// The kernels read a table node's consecutive entries as one row per lane (gather_rows4, the
+// transposed rows): the same values as indexing the table entry by entry (reference: plain
+// indexing), for the two-lane form and the generic one, at the first and last rows of the table.
+template <int N>
+void expect_rows_are_indexed_entries() {
+  using vd = typename simd_lanes::V<N>::d;
+  double table[40];
+  for (int i = 0; i < 40; ++i) table[i] = 0.5 * i - 3.25 + 1e-3 * i * i;
+  for (int start = 0; start + N <= 37; ++start) {
+    int base[N];
+    for (int l = 0; l < N; ++l) base[l] = (start * 7 + 11 * l) % 37;  // any rows, up to the last full one
+    vd out[4];
+    simd_lanes::gather_rows4<N>(table, base, out);
+    for (int f = 0; f < 4; ++f)
+      for (int l = 0; l < N; ++l) ASSERT_EQ(out[f][l], table[base[l] + f]) << N << " lanes, row " << base[l];
+  }
+}
+
+TEST(RotorUnit, LaneRowsAreTheTableEntries) {
+  expect_rows_are_indexed_entries<2>();
+  expect_rows_are_indexed_entries<8>();
+}
+
 // Huge blade angles occur (the small-angle theory's UP/UT near reverse flow; a diverged flap state
 // through the pitch-flap coupling). Wrapping them by repeated 2 pi steps would take forever: beyond
 // kWrapLimit they are reduced by the exact remainder (reference: fmod of the same double 2 pi, to the

@@ -90,21 +90,18 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
     // The strip solution (table), forces and moments.
     alpha = vwrap_pi<N>(alpha);
     const vd x = (alpha + kPi) * in.table_inv_step;
-    int k[N];
-    sl::trunc_index<N>(x, k);
-    int j[N][8];
-    for (int l = 0; l < N; ++l) {
-      k[l] = k[l] < 0 ? 0 : (in.table_last < k[l] ? in.table_last : k[l]);  // std::clamp
-      for (int f = 0; f < 8; ++f) j[l][f] = 4 * k[l] + f;
-    }
-    const vd kd = sl::from_int<N>(k);
+    // Node index, clamped to [0, table_last] in doubles (exact; NaN gives a negative index: 0), and
+    // the first entry of its row.
+    int j[N];
+    vd kd = sl::trunc_index<N>(x, j);
+    kd = sl::select<N>(kd < 0.0, sl::splat<N>(0.0), kd);
+    kd = sl::select<N>(static_cast<double>(in.table_last) < kd, sl::splat<N>(static_cast<double>(in.table_last)), kd);
+    sl::trunc_index<N>(4.0 * kd, j);
     const vd wgt = vclamp01<N>(x - kd);
-    vd node[8];
-    for (int f = 0; f < 8; ++f) {
-      int jf[N];
-      for (int l = 0; l < N; ++l) jf[l] = j[l][f];
-      node[f] = sl::gather<N>(T, jf);
-    }
+    vd node[8];  // cl, cd_section, cm, alpha_i at node k, then at node k + 1
+    sl::gather_rows4<N>(T, j, node);
+    for (int l = 0; l < N; ++l) j[l] += 4;
+    sl::gather_rows4<N>(T, j, node + 4);
     const vd cl = node[0] + wgt * (node[4] - node[0]);
     const vd cd_sec = node[1] + wgt * (node[5] - node[1]);
     const vd cm = node[2] + wgt * (node[6] - node[2]);

@@ -74,9 +74,15 @@ inline typename V<N>::d as_double(typename V<N>::m m) {
   std::memcpy(&v, &m, sizeof v);
   return v;
 }
-//! Lane-wise m ? a : b (m from a comparison).
+//! Lane-wise m ? a : b (m from a comparison, or its complement: every lane all bits set or none).
+//! The lane's bits are copied either way, so a blend instruction gives the same result.
 template <int N>
 inline typename V<N>::d select(typename V<N>::m m, typename V<N>::d a, typename V<N>::d b) {
+#if defined(__AVX2__)
+  if constexpr (N == 4)
+    return reinterpret_cast<typename V<N>::d>(_mm256_blendv_pd(reinterpret_cast<__m256d>(b), reinterpret_cast<__m256d>(a),
+                                                               reinterpret_cast<__m256d>(m)));
+#endif
   return as_double<N>((m & as_bits<N>(a)) | (~m & as_bits<N>(b)));
 }
 //! |v| (clears the sign bit, exactly std::abs).
@@ -84,8 +90,15 @@ template <int N>
 inline typename V<N>::d abs(typename V<N>::d v) {
   return as_double<N>(as_bits<N>(v) & static_cast<std::int64_t>(0x7fffffffffffffffLL));
 }
+//! Whether any lane is true (m as for select: every lane all bits set or none).
 template <int N>
 inline bool any(typename V<N>::m m) {
+#if defined(__AVX2__)
+  if constexpr (N == 4) return _mm256_movemask_pd(reinterpret_cast<__m256d>(m)) != 0;
+#endif
+#if defined(__SSE2__)
+  if constexpr (N == 2) return _mm_movemask_pd(reinterpret_cast<__m128d>(m)) != 0;
+#endif
   std::int64_t a = 0;
   for (int l = 0; l < N; ++l) a |= m[l];
   return a != 0;
@@ -146,6 +159,38 @@ inline typename V<N>::d gather(const double* table, const int* idx) {
   typename V<N>::d r;
   for (int l = 0; l < N; ++l) r[l] = table[idx[l]];
   return r;
+}
+
+//! Four consecutive table entries per lane, transposed: out[f][l] = table[base[l] + f] for f = 0..3
+//! (the same values as four gathers, read as one row per lane).
+template <int N>
+inline void gather_rows4(const double* table, const int* base, typename V<N>::d out[4]) {
+#if defined(__AVX2__)
+  if constexpr (N == 4) {
+    const __m256d r0 = _mm256_loadu_pd(table + base[0]), r1 = _mm256_loadu_pd(table + base[1]),
+                  r2 = _mm256_loadu_pd(table + base[2]), r3 = _mm256_loadu_pd(table + base[3]);
+    const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1), t2 = _mm256_unpacklo_pd(r2, r3),
+                  t3 = _mm256_unpackhi_pd(r2, r3);
+    out[0] = reinterpret_cast<typename V<N>::d>(_mm256_permute2f128_pd(t0, t2, 0x20));
+    out[1] = reinterpret_cast<typename V<N>::d>(_mm256_permute2f128_pd(t1, t3, 0x20));
+    out[2] = reinterpret_cast<typename V<N>::d>(_mm256_permute2f128_pd(t0, t2, 0x31));
+    out[3] = reinterpret_cast<typename V<N>::d>(_mm256_permute2f128_pd(t1, t3, 0x31));
+    return;
+  }
+#endif
+#if defined(__SSE2__)
+  if constexpr (N == 2) {
+    const __m128d a0 = _mm_loadu_pd(table + base[0]), a1 = _mm_loadu_pd(table + base[1]),
+                  b0 = _mm_loadu_pd(table + base[0] + 2), b1 = _mm_loadu_pd(table + base[1] + 2);
+    out[0] = reinterpret_cast<typename V<N>::d>(_mm_unpacklo_pd(a0, a1));
+    out[1] = reinterpret_cast<typename V<N>::d>(_mm_unpackhi_pd(a0, a1));
+    out[2] = reinterpret_cast<typename V<N>::d>(_mm_unpacklo_pd(b0, b1));
+    out[3] = reinterpret_cast<typename V<N>::d>(_mm_unpackhi_pd(b0, b1));
+    return;
+  }
+#endif
+  for (int f = 0; f < 4; ++f)
+    for (int l = 0; l < N; ++l) out[f][l] = table[base[l] + f];
 }
 
 //! atan2 of each lane with exactly the operations of fdyn::atan2_fast (math/fast_trig.hpp), so the

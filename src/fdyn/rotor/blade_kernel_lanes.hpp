@@ -19,11 +19,12 @@ inline void grid_lookup(const double* grid, typename simd_lanes::V<N>::d alpha, 
   constexpr double kPi = std::numbers::pi;
   constexpr double kStep = 2.0 * kPi / kGridCells;
   vd a = alpha;
-  for (int l = 0; l < N; ++l)
-    if (!(a[l] <= kWrapLimit && a[l] >= -kWrapLimit)) {  // huge or non-finite: one remainder, no loop
-      a[l] = __builtin_remainder(a[l], 2.0 * kPi);  // a libm call: no inline code from <cmath> here
-      if (a[l] >= kPi) a[l] -= 2.0 * kPi;
-    }
+  if (sl::any<N>(~((a <= kWrapLimit) & (a >= -kWrapLimit))))
+    for (int l = 0; l < N; ++l)
+      if (!(a[l] <= kWrapLimit && a[l] >= -kWrapLimit)) {  // huge or non-finite: one remainder, no loop
+        a[l] = __builtin_remainder(a[l], 2.0 * kPi);  // a libm call: no inline code from <cmath> here
+        if (a[l] >= kPi) a[l] -= 2.0 * kPi;
+      }
   while (sl::any<N>(a >= kPi)) a = sl::select<N>(a >= kPi, a - 2.0 * kPi, a);
   while (sl::any<N>(a < -kPi)) a = sl::select<N>(a < -kPi, a + 2.0 * kPi, a);
   const vd u = (a + kPi) * (1.0 / kStep);
@@ -35,14 +36,9 @@ inline void grid_lookup(const double* grid, typename simd_lanes::V<N>::d alpha, 
   const vd t = u - id;
   int j[N];
   sl::trunc_index<N>(id + id, j);
-  int j1[N], j2[N], j3[N];
-  for (int l = 0; l < N; ++l) {
-    j1[l] = j[l] + 1;
-    j2[l] = j[l] + 2;
-    j3[l] = j[l] + 3;
-  }
-  const vd n0 = sl::gather<N>(grid, j), n1 = sl::gather<N>(grid, j1), n2 = sl::gather<N>(grid, j2),
-           n3 = sl::gather<N>(grid, j3);
+  typename sl::V<N>::d node[4];  // cl, cd at node i, then at node i + 1
+  sl::gather_rows4<N>(grid, j, node);
+  const vd n0 = node[0], n1 = node[1], n2 = node[2], n3 = node[3];
   cl = n0 + t * (n2 - n0);
   cd = n1 + t * (n3 - n1);
 }
