@@ -618,9 +618,11 @@ class BlockDiagramBuilder {
     d_.sig_off_ = d_.u0_off_ + static_cast<int>(d_.outputs_.size());
     d_.st_off_ = d_.sig_off_ + static_cast<int>(d_.signal_names_.size());
     int off = 0;
-    for (auto& b : d_.blocks_) {
+    for (std::size_t i = 0; i < d_.blocks_.size(); ++i) {
+      auto& b = d_.blocks_[i];
       b.state = off;
       off += b.nstate;
+      if (BlockDiagram::has_state_phase(b.kind)) d_.state_phase_.push_back(i);
     }
     d_.nz_ = d_.st_off_ + off;
   }
