@@ -622,7 +622,7 @@ class BlockDiagramBuilder {
       auto& b = d_.blocks_[i];
       b.state = off;
       off += b.nstate;
-      if (BlockDiagram::has_state_phase(b.kind)) d_.state_phase_.push_back(i);
+      if (b.nstate > 0) d_.stateful_.push_back(i);
     }
     d_.nz_ = d_.st_off_ + off;
   }

@@ -116,8 +116,6 @@ class BlockDiagram final : public Controller {
   friend class BlockDiagramBuilder;
   void evaluate(double t, double* sig, const double* st, std::uint64_t k) const;
   void update_states(double t, double* sig, double* st) const;  //!< also writes state-phase ports
-  //! Whether update_states() acts on blocks of this kind (the list state_phase_ is made from it).
-  static bool has_state_phase(Kind kind);
   void set_steady_states(const double* sig, double* st) const;
   void load_sources(double t, const Vec& y, double* sig) const;
 
@@ -128,7 +126,7 @@ class BlockDiagram final : public Controller {
   int output_columns_read_ = 0;                       //!< one past the highest vehicle output index
   std::vector<std::pair<int, Command>> commands_;     //!< (signal, schedule)
   std::vector<Block> blocks_;                         //!< in evaluation order
-  std::vector<std::size_t> state_phase_;              //!< blocks update_states() acts on, in that order
+  std::vector<std::size_t> stateful_;                 //!< blocks with a state (nstate > 0), in evaluation order
   std::vector<OutputMap> outputs_;
   std::vector<int> logged_;
   std::vector<Signal> logged_signals_;

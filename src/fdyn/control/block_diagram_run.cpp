@@ -167,23 +167,8 @@ void BlockDiagram::evaluate(double t, double* sig, const double* st, std::uint64
   }
 }
 
-bool BlockDiagram::has_state_phase(Kind kind) {
-  switch (kind) {
-    case Kind::actuator:
-    case Kind::rate_limiter:
-    case Kind::delay:
-    case Kind::transfer_function:
-    case Kind::sensor:
-    case Kind::integrator:
-    case Kind::unwrap:
-    case Kind::sample_hold:
-    case Kind::route: return true;
-    default: return false;
-  }
-}
-
 void BlockDiagram::update_states(double t, double* sig, double* st) const {
-  for (const std::size_t i : state_phase_) {  // (the other blocks have nothing to update)
+  for (const std::size_t i : stateful_) {  // (a block without a state has nothing to update)
     const Block& b = blocks_[i];
     double* x = st + b.state;
     const double u = b.in.empty() ? 0.0 : sig[b.in[0]];

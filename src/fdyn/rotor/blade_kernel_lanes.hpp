@@ -36,7 +36,7 @@ inline void grid_lookup(const double* grid, typename simd_lanes::V<N>::d alpha, 
   const vd t = u - id;
   int j[N];
   sl::trunc_index<N>(id + id, j);
-  typename sl::V<N>::d node[4];  // cl, cd at node i, then at node i + 1
+  vd node[4];  // cl, cd at node i, then at node i + 1
   sl::gather_rows4<N>(grid, j, node);
   const vd n0 = node[0], n1 = node[1], n2 = node[2], n3 = node[3];
   cl = n0 + t * (n2 - n0);
