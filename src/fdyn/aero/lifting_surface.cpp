@@ -94,12 +94,12 @@ double RotorWash::weight(const Vec3& p_b) const {
     // Skewed cylinder: follow the point back along direction_b to the disk plane.
     const double c = direction_b.dot(disk_normal_b);  // cosine of the wake skew angle
     if (c <= kMinWakeSkewCosine) return 0.0;        // wake in the disk plane: no tube (limit of r -> inf)
-    s = d.dot(disk_normal_b) / c;
+    s = d.dot(disk_normal_b) * (1.0 / c);  // (a product by the reciprocal, as the strip kernels)
   }
   if (s <= 0.0) return 0.0;
   const double r = (d - s * direction_b).norm();
   const double band = std::max(blend, 1e-6) * radius;
-  const double u = std::clamp((radius + 0.5 * band - r) / band, 0.0, 1.0);
+  const double u = std::clamp((radius + 0.5 * band - r) * (1.0 / band), 0.0, 1.0);
   return u * u * (3.0 - 2.0 * u);  // smoothstep: continuous weight and slope
 }
 
@@ -207,7 +207,9 @@ SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const Airframe
   SurfaceResult res;
   const Vec3 x_s = p.axes_b.col(0), y_s = p.axes_b.col(1), z_s = p.axes_b.col(2);
   const double strip_area = p.area / p.strips;
-  const double piea = kPi * p.oswald * p.aspect_ratio;
+  const double inv_piea = 1.0 / (kPi * p.oswald * p.aspect_ratio);
+  // Dynamic pressure times strip area per V^2; qS / V = q_area V needs no division.
+  const double q_area = 0.5 * k.density * strip_area * p.q_ratio;
   double cl_sum = 0.0;
   for (int i = 0; i < p.strips; ++i) {
     const Vec3& pos = p.strip_pos_b[i];
@@ -237,12 +239,12 @@ SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const Airframe
     const StripSolution st = p.strip_table.empty() ? solve_strip(p, alpha) : p.strip_table(alpha);
     const double ai = st.alpha_i;
     const double cl = st.cl;
-    const double cd = std::max(p.cxa0 + p.k_profile * cl * cl, st.cd_section) + cl * cl / piea;
+    const double cd = std::max(p.cxa0 + p.k_profile * cl * cl, st.cd_section) + cl * cl * inv_piea;
     res.max_alpha_eff = std::max(res.max_alpha_eff, std::abs(wrap_pi(alpha - ai - p.alpha0)));
-    const double qS = 0.5 * k.density * V2 * strip_area * p.q_ratio;
+    const double qS = q_area * V2, qV = q_area * V;  // qV = qS / V
     // Lift perpendicular to the in-plane flow, drag along it (surface frame components).
-    const double fx = qS * (cl * (-wn) - cd * u) / V;
-    const double fy = qS * (cl * u - cd * wn) / V;
+    const double fx = qV * (cl * (-wn) - cd * u);
+    const double fy = qV * (cl * u - cd * wn);
     const Vec3 F = fx * x_s + fy * y_s;
     res.loads.force_b += F;
     res.loads.moment_b += (pos - k.cg_b).cross(F) + (qS * p.chord * st.cm) * z_s;
@@ -281,20 +283,22 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
     aero_detail::StripWash& o = in.wash[w];
     o = aero_detail::StripWash{};
     o.none = true;
-    o.c = 1.0;
-    o.band = 1.0;
+    o.inv_c = 1.0;
+    o.inv_band = 1.0;
     if (rw.radius <= 0.0) continue;
     o.skewed = !rw.disk_normal_b.isZero();
     if (o.skewed) {
-      o.c = rw.direction_b.dot(rw.disk_normal_b);
-      if (o.c <= kMinWakeSkewCosine) continue;
+      const double c = rw.direction_b.dot(rw.disk_normal_b);
+      if (c <= kMinWakeSkewCosine) continue;
+      o.inv_c = 1.0 / c;
     }
     o.none = false;
     o.hx = rw.hub_b.x(), o.hy = rw.hub_b.y(), o.hz = rw.hub_b.z();
     o.dx = rw.direction_b.x(), o.dy = rw.direction_b.y(), o.dz = rw.direction_b.z();
     o.nx = rw.disk_normal_b.x(), o.ny = rw.disk_normal_b.y(), o.nz = rw.disk_normal_b.z();
-    o.band = std::max(rw.blend, 1e-6) * rw.radius;
-    o.edge = rw.radius + 0.5 * o.band;
+    const double band = std::max(rw.blend, 1e-6) * rw.radius;
+    o.edge = rw.radius + 0.5 * band;
+    o.inv_band = 1.0 / band;
     o.vx = rw.velocity_b.x(), o.vy = rw.velocity_b.y(), o.vz = rw.velocity_b.z();
   }
   // Each control's angle tau * delta.
@@ -309,12 +313,10 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
   }
   in.cxa0 = p.cxa0;
   in.k_profile = p.k_profile;
-  in.piea = kPi * p.oswald * p.aspect_ratio;
+  in.inv_piea = 1.0 / (kPi * p.oswald * p.aspect_ratio);
   in.alpha0 = p.alpha0;
-  in.half_rho = 0.5 * k.density;
-  in.strip_area = p.area / p.strips;
-  in.q_ratio = p.q_ratio;
   in.chord = p.chord;
+  in.q_area = 0.5 * k.density * (p.area / p.strips) * p.q_ratio;
   in.table = &p.strip_table.node.front().cl;
   in.table_last = static_cast<int>(p.strip_table.node.size()) - 2;
   in.table_inv_step = p.strip_table.inv_step;

@@ -29,7 +29,8 @@ struct StripArrays {
 struct StripWash {
   bool none;    //!< weight 0 everywhere
   bool skewed;  //!< distance along the disk normal (else along the wake direction)
-  double hx, hy, hz, dx, dy, dz, nx, ny, nz, c, edge, band;
+  double hx, hy, hz, dx, dy, dz, nx, ny, nz, edge;
+  double inv_c, inv_band;  //!< 1 / skew cosine, 1 / blend band width [1/m]
   double vx, vy, vz;  //!< [m/s] air velocity inside the tube
 };
 
@@ -45,7 +46,8 @@ struct StripKernelInput {
   int n_controls;
   unsigned active_controls;    //!< bit c: control c has a deflection input
   double control_angle[kStripMaxControls];  //!< [rad] tau delta
-  double cxa0, k_profile, piea, alpha0, half_rho, strip_area, q_ratio, chord;
+  double cxa0, k_profile, inv_piea, alpha0, chord;
+  double q_area;  //!< 0.5 rho strip area q_ratio: qS = q_area V^2 [kg/m]
   const double* table;  //!< strip solution nodes: cl, cd_section, cm, alpha_i per node
   int table_last;       //!< number of nodes - 2
   double table_inv_step;

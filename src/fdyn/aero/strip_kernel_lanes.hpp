@@ -39,10 +39,10 @@ inline typename simd_lanes::V<N>::d wash_weights(const StripWash& w, typename si
   namespace sl = simd_lanes;
   using vd = typename sl::V<N>::d;
   const vd ex = px - w.hx, ey = py - w.hy, ez = pz - w.hz;
-  const vd s = w.skewed ? ((ex * w.nx + ey * w.ny) + ez * w.nz) / w.c : (ex * w.dx + ey * w.dy) + ez * w.dz;
+  const vd s = w.skewed ? ((ex * w.nx + ey * w.ny) + ez * w.nz) * w.inv_c : (ex * w.dx + ey * w.dy) + ez * w.dz;
   const vd rx = ex - s * w.dx, ry = ey - s * w.dy, rz = ez - s * w.dz;
   const vd r = sl::sqrt<N>((rx * rx + ry * ry) + rz * rz);
-  const vd u = vclamp01<N>((w.edge - r) / w.band);
+  const vd u = vclamp01<N>((w.edge - r) * w.inv_band);
   return sl::select<N>(s <= 0.0, sl::splat<N>(0.0), u * u * (3.0 - 2.0 * u));
 }
 
@@ -106,11 +106,12 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
     const vd cd_sec = node[1] + wgt * (node[5] - node[1]);
     const vd cm = node[2] + wgt * (node[6] - node[2]);
     const vd ai = node[3] + wgt * (node[7] - node[3]);
-    const vd cd = vmax<N>(in.cxa0 + in.k_profile * cl * cl, cd_sec) + cl * cl / in.piea;
+    const vd cd = vmax<N>(in.cxa0 + in.k_profile * cl * cl, cd_sec) + cl * cl * in.inv_piea;
     const vd mae = sl::abs<N>(vwrap_pi<N>(alpha - ai - in.alpha0));
-    const vd qS = in.half_rho * V2 * in.strip_area * in.q_ratio;
-    const vd fx = qS * (cl * (-wn) - cd * u) / V;
-    const vd fy = qS * (cl * u - cd * wn) / V;
+    const vd qS = in.q_area * V2;
+    const vd qV = in.q_area * V;  // qS / V
+    const vd fx = qV * (cl * (-wn) - cd * u);
+    const vd fy = qV * (cl * u - cd * wn);
     const vd F0 = fx * in.xs[0] + fy * in.ys[0], F1 = fx * in.xs[1] + fy * in.ys[1], F2 = fx * in.xs[2] + fy * in.ys[2];
     const vd cmq = qS * in.chord * cm;
     sl::store<N>(s_f[0] + i, F0);
