@@ -79,6 +79,24 @@ TEST(TiltrotorModel, InertiaRateIsTheDerivativeOfTheTensor) {
   }
 }
 
+// The CG is affine in (cos, sin) of the nacelle angle and the tensor a quadratic form in them, so
+// their expansion in 1, cos, sin, cos^2, cos sin (fitted at five angles) is exact: it must equal
+// the direct sum over the nacelles' point masses and own inertia at every other angle, inside and
+// outside the nacelle range, to round-off (1e-13 m; 1e-9 kg m^2 on a tensor of ~5000 kg m^2).
+TEST(TiltrotorModel, MassExpansionEqualsTheDirectSum) {
+  const auto& v = averaged();
+  for (int i = 0; i <= 60; ++i) {
+    const double d = -0.5 + 2.5 * i / 60.0;
+    Vec3 cg, cg_ref;
+    Mat3 J, J_ref;
+    v.mass_at(d, cg, J);
+    v.mass_direct(d, cg_ref, J_ref);
+    EXPECT_LT((cg - cg_ref).cwiseAbs().maxCoeff(), 1e-13) << "delta " << d;
+    EXPECT_LT((J - J_ref).cwiseAbs().maxCoeff(), 1e-9) << "delta " << d;
+    EXPECT_EQ(J, J.transpose()) << "delta " << d;
+  }
+}
+
 TEST(TiltrotorModel, MassPropertiesFollowTheNacelles) {
   const auto& v = averaged();
   Vec3 cg;

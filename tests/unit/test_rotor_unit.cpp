@@ -60,6 +60,29 @@ TEST(RotorUnit, PackUnpackAndNames) {
   EXPECT_EQ(m.state_name(8), "lambda_1c");
 }
 
+// Reference: Eigen's angle-axis rotation (Rodrigues' formula) by tilt - tilt_ref, applied to the
+// shaft axes at tilt_ref; the pose from the angles' cosines and sines must agree to 1e-15 per
+// element (round-off of the angle difference) for any axis, tilt and reference.
+TEST(RotorUnit, MountingPoseIsTheRotationAboutTheTiltAxis) {
+  RotorMounting mt;
+  mt.pivot_b = Vec3(0.3, 1.0, -4.5);
+  mt.hub_from_pivot_s = Vec3(0.1, 1.2, -0.05);
+  mt.C_b_s0 = Eigen::AngleAxisd(0.2, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  for (int i = 0; i < 50; ++i) {
+    mt.tilt_axis_b = Vec3(std::sin(0.7 * i), std::cos(1.3 * i), 0.5 + 0.01 * i).normalized();
+    mt.tilt_ref = -3.0 + 0.12 * i;
+    const double tilt = 2.0 - 0.09 * i;
+    const Mat3 C_ref = Eigen::AngleAxisd(tilt - mt.tilt_ref, mt.tilt_axis_b).toRotationMatrix() * mt.C_b_s0;
+    const MountingPose p = mounting_pose(mt, tilt);
+    EXPECT_LT((p.C_bs - C_ref).cwiseAbs().maxCoeff(), 1e-15) << i;
+    EXPECT_LT((p.hub_b - (mt.pivot_b + C_ref * mt.hub_from_pivot_s)).cwiseAbs().maxCoeff(), 1e-14) << i;
+    const MountingPose q =
+        mounting_pose(mt, std::cos(tilt), std::sin(tilt), std::cos(mt.tilt_ref), std::sin(mt.tilt_ref));
+    EXPECT_EQ(q.C_bs, p.C_bs);
+    EXPECT_EQ(q.hub_b, p.hub_b);
+  }
+}
+
 TEST(RotorUnit, MountingTiltConvention) {
   RotorMounting mt;
   mt.pivot_b = Vec3(0.0, 1.0, -4.5);  // left wing tip

@@ -334,6 +334,9 @@ struct MountingPose {
   Vec3 hub_b = Vec3::Zero();     //!< [m] hub position in body axes
 };
 MountingPose mounting_pose(const RotorMounting& m, double tilt);
+//! The same pose from the cosine and sine of tilt and of m.tilt_ref (a caller that has them for
+//! several rotors at one tilt angle; mounting_pose(m, tilt) is this with std::cos and std::sin).
+MountingPose mounting_pose(const RotorMounting& m, double cos_tilt, double sin_tilt, double cos_ref, double sin_ref);
 
 //! Body motion at the body reference point (body axes) -> hub kinematics in shaft axes.
 //! tilt_rate/tilt_accel [rad/s, rad/s^2] add to the shaft's angular motion about the tilt axis.

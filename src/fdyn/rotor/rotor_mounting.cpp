@@ -31,8 +31,26 @@ RotorMounting load_rotor_mounting(const ConfigNode& n) {
 }
 
 MountingPose mounting_pose(const RotorMounting& m, double tilt) {
+  return mounting_pose(m, std::cos(tilt), std::sin(tilt), std::cos(m.tilt_ref), std::sin(m.tilt_ref));
+}
+
+MountingPose mounting_pose(const RotorMounting& m, double cos_tilt, double sin_tilt, double cos_ref, double sin_ref) {
+  // Rotation by t = tilt - tilt_ref about the unit axis k (Rodrigues): R = c I + s [k]x + (1 - c) k k^T,
+  // with c, s of the difference from those of the two angles.
+  const double c = cos_tilt * cos_ref + sin_tilt * sin_ref, s = sin_tilt * cos_ref - cos_tilt * sin_ref;
+  const Vec3& k = m.tilt_axis_b;
+  const Vec3 sk = s * k, ck = (1.0 - c) * k;
+  Mat3 Rt;
+  Rt(0, 0) = ck.x() * k.x() + c;
+  Rt(1, 1) = ck.y() * k.y() + c;
+  Rt(2, 2) = ck.z() * k.z() + c;
+  Rt(0, 1) = ck.x() * k.y() - sk.z();
+  Rt(1, 0) = ck.x() * k.y() + sk.z();
+  Rt(0, 2) = ck.x() * k.z() + sk.y();
+  Rt(2, 0) = ck.x() * k.z() - sk.y();
+  Rt(1, 2) = ck.y() * k.z() - sk.x();
+  Rt(2, 1) = ck.y() * k.z() + sk.x();
   MountingPose p;
-  const Mat3 Rt = Eigen::AngleAxisd(tilt - m.tilt_ref, m.tilt_axis_b).toRotationMatrix();
   p.C_bs = Rt * m.C_b_s0;
   p.hub_b = m.pivot_b + p.C_bs * m.hub_from_pivot_s;
   return p;

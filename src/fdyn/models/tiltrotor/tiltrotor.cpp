@@ -63,6 +63,11 @@ TiltrotorVehicle::TiltrotorVehicle(TiltrotorParams p) : p_(std::move(p)) {
       {"wing_alpha_eff_max", "deg"}, {"wing_wash_fraction", "-"}, {"wing_lift", "N"}, {"cg_x", "m"},
       {"cg_y", "m"},            {"heli_gain", "-"}};
   outputs_.insert(outputs_.end(), extra.begin(), extra.end());
+  fit_mass_terms();
+  for (int i = 0; i < 2; ++i) {
+    tilt_ref_cos_[i] = std::cos(p_.mounting[i].tilt_ref);
+    tilt_ref_sin_[i] = std::sin(p_.mounting[i].tilt_ref);
+  }
   fill_nacelle_end(p_.delta_min, nacelle_end_[0]);
   fill_nacelle_end(p_.delta_max, nacelle_end_[1]);
 }
@@ -79,7 +84,53 @@ void TiltrotorVehicle::fill_nacelle_end(double delta, NacelleEnd& c) const {
   c.omega_ref = p_.speed_schedule(delta);
 }
 
+void TiltrotorVehicle::fit_mass_terms() {
+  // The CG is affine in a = (cos delta, sin delta, 0) and the tensor a quadratic form in it, so both
+  // are exact combinations of 1, cos, sin, cos^2 and cos sin (sin^2 = 1 - cos^2); the coefficients
+  // from the direct form at five angles (a well-conditioned 5x5 system, solved once).
+  constexpr int n = kMassTerms;
+  Eigen::Matrix<double, n, n> B;
+  Eigen::Matrix<double, n, 12> rhs;
+  for (int j = 0; j < n; ++j) {
+    const double d = kPi * j / n;  // 0, 36, 72, 108, 144 deg
+    const double c = std::cos(d), s = std::sin(d);
+    B.row(j) << 1.0, c, s, c * c, c * s;
+    Vec3 cg;
+    Mat3 J;
+    mass_direct(d, cg, J);
+    rhs.row(j).head<3>() = cg.transpose();
+    rhs.row(j).tail<9>() = J.reshaped().transpose();
+  }
+  const Eigen::Matrix<double, n, 12> coef = B.partialPivLu().solve(rhs);
+  for (int k = 0; k < n; ++k) {
+    mass_terms_.cg[k] = coef.row(k).head<3>().transpose();
+    mass_terms_.J[k] = coef.row(k).tail<9>().reshaped(3, 3);
+    // Exactly symmetric (the two entries come from the same data; this removes the solve's round-off).
+    mass_terms_.J[k] = Mat3(0.5 * (mass_terms_.J[k] + mass_terms_.J[k].transpose()));
+  }
+}
+
 void TiltrotorVehicle::mass_at(double delta, Vec3& cg_b, Mat3& J, Mat3* dJ_ddelta) const {
+  mass_at(std::cos(delta), std::sin(delta), cg_b, J, dJ_ddelta);
+}
+
+void TiltrotorVehicle::mass_at(double c, double s, Vec3& cg_b, Mat3& J, Mat3* dJ_ddelta) const {
+  const double f[kMassTerms] = {1.0, c, s, c * c, c * s};
+  cg_b = mass_terms_.cg[0];
+  J = mass_terms_.J[0];
+  for (int k = 1; k < kMassTerms; ++k) {
+    cg_b += f[k] * mass_terms_.cg[k];
+    J += f[k] * mass_terms_.J[k];
+  }
+  if (!dJ_ddelta) return;
+  // d/d delta of the same terms: (0, -sin, cos, -2 cos sin, cos^2 - sin^2).
+  const double df[kMassTerms] = {0.0, -s, c, -2.0 * c * s, c * c - s * s};
+  Mat3 dJ = df[1] * mass_terms_.J[1];
+  for (int k = 2; k < kMassTerms; ++k) dJ += df[k] * mass_terms_.J[k];
+  *dJ_ddelta = dJ;
+}
+
+void TiltrotorVehicle::mass_direct(double delta, Vec3& cg_b, Mat3& J) const {
   // Structural origin = CG at delta = 0, where J = inertia_airplane ([paper]).
   Vec3 shift = Vec3::Zero();
   Mat3 JO = p_.inertia_airplane;  // about the structural origin, updated for the moving nacelles
@@ -87,30 +138,15 @@ void TiltrotorVehicle::mass_at(double delta, Vec3& cg_b, Mat3& J, Mat3* dJ_ddelt
   const Vec3 a(cd, sd, 0.0);
   // The nacelle's own inertia is the same on both sides; the delta = 0 terms are constants.
   const Mat3 In = p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a * a.transpose();
-  std::array<Vec3, 2> r_of;
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? -1.0 : 1.0;
     const Vec3 pivot(p_.pivot_right_b.x(), p_.pivot_right_b.y(), s * p_.pivot_right_b.z());
     const Vec3 r = pivot + p_.nacelle_cg_arm * a;
-    r_of[side] = r;
     shift += p_.nacelle_mass * (r - nacelle_r0_[side]);
     JO += point_inertia(p_.nacelle_mass, r) - nacelle_point0_[side] + In - nacelle_own0_;
   }
   cg_b = shift / p_.mass;
   J = JO - point_inertia(p_.mass, cg_b);
-  if (!dJ_ddelta) return;
-  // d/d delta of the same terms: a' = (-sin, cos, 0), r' = L a', cg' = sum m r' / M, and
-  // d(m (|r|^2 I - r r^T)) = m (2 r.r' I - r' r^T - r r'^T).
-  const Vec3 da(-sd, cd, 0.0);
-  const Vec3 dr = p_.nacelle_cg_arm * da;
-  auto d_point = [](double m, const Vec3& r, const Vec3& d) {
-    return Mat3(m * (2.0 * r.dot(d) * Mat3::Identity() - d * r.transpose() - r * d.transpose()));
-  };
-  const Mat3 dIn = (p_.nacelle_I_axial - p_.nacelle_I_trans) * (da * a.transpose() + a * da.transpose());
-  Mat3 dJ = Mat3::Zero();
-  for (int side = 0; side < 2; ++side) dJ += d_point(p_.nacelle_mass, r_of[side], dr) + dIn;
-  const Vec3 dcg = 2.0 * p_.nacelle_mass * dr / p_.mass;
-  *dJ_ddelta = dJ - d_point(p_.mass, cg_b, dcg);
 }
 
 void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Environment& env, TiltrotorEval& e,
@@ -135,6 +171,8 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   // dJ/dt = dJ/d delta * d delta/dt; with the nacelles at rest (the usual case at the ends) it is 0
   // exactly and the derivative is not needed.
   const bool moving = e.delta_dot != 0.0;
+  // Between the ends: the angle's cosine and sine, shared by the mass properties and both mountings.
+  const double cos_delta = end ? 0.0 : std::cos(delta), sin_delta = end ? 0.0 : std::sin(delta);
   Vec3 cg;
   Mat3 J, dJ_ddelta;
   if (end) {
@@ -142,7 +180,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     J = end->J;
     dJ_ddelta = end->dJ_ddelta;
   } else {
-    mass_at(delta, cg, J, moving ? &dJ_ddelta : nullptr);
+    mass_at(cos_delta, sin_delta, cg, J, moving ? &dJ_ddelta : nullptr);
   }
   e.cg_b = cg;
   e.mp.mass = p_.mass;
@@ -182,7 +220,8 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     const RotorModel& rm = *p_.rotor[i];
     RotorMounting m = end ? end->mount[i] : p_.mounting[i];
     if (!end) m.pivot_b -= cg;  // the rotor API wants positions from the reference point (the CG)
-    const MountingPose pose = end ? end->pose[i] : mounting_pose(m, delta);
+    const MountingPose pose =
+        end ? end->pose[i] : mounting_pose(m, cos_delta, sin_delta, tilt_ref_cos_[i], tilt_ref_sin_[i]);
     poses[i] = pose;
     axis_of[i] = pose.C_bs.col(1);
     RotorInput& in = rin[i];

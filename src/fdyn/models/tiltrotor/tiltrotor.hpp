@@ -128,8 +128,11 @@ class TiltrotorVehicle final : public Vehicle {
   //! Full evaluation; xdot may be null.
   void evaluate(double t, const Vec& x, const Vec& u, const Environment& env, TiltrotorEval& e, double* xdot) const;
   //! CG [m, structural frame] and inertia tensor about it [kg m^2] at nacelle angle delta [rad];
-  //! with dJ_ddelta set also the exact derivative of that tensor [kg m^2/rad].
+  //! with dJ_ddelta set also the exact derivative of that tensor [kg m^2/rad]. Both from their
+  //! exact expansion in cos delta and sin delta (coefficients made at construction).
   void mass_at(double delta, Vec3& cg_b, Mat3& J, Mat3* dJ_ddelta = nullptr) const;
+  //! The same CG and tensor summed directly from the nacelles' point masses and own inertia.
+  void mass_direct(double delta, Vec3& cg_b, Mat3& J) const;
   int rotor_state_size() const { return n_rotor_; }
 
  private:
@@ -139,6 +142,17 @@ class TiltrotorVehicle final : public Vehicle {
   std::array<Vec3, 2> nacelle_r0_{};
   std::array<Mat3, 2> nacelle_point0_{};
   Mat3 nacelle_own0_ = Mat3::Zero();
+  //! mass_at() = sum_k f_k(delta) (cg[k], J[k]) with f = (1, cos, sin, cos^2, cos sin).
+  static constexpr int kMassTerms = 5;
+  struct MassTerms {
+    std::array<Vec3, kMassTerms> cg{};  //!< [m]
+    std::array<Mat3, kMassTerms> J{};   //!< [kg m^2]
+  } mass_terms_;
+  void fit_mass_terms();
+  //! mass_at() from the cosine and sine of the nacelle angle.
+  void mass_at(double cos_delta, double sin_delta, Vec3& cg_b, Mat3& J, Mat3* dJ_ddelta) const;
+  //! Cosine and sine of each rotor mounting's tilt_ref (for mounting_pose()).
+  std::array<double, 2> tilt_ref_cos_{}, tilt_ref_sin_{};
   //! Everything that depends on the nacelle angle alone, at the two ends of its range (where the
   //! nacelles rest most of the time: helicopter and airplane mode), computed once by the same
   //! functions evaluate() calls otherwise (so the results are the same bits).
