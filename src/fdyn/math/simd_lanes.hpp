@@ -136,17 +136,6 @@ inline typename V<N>::d trunc_index(typename V<N>::d v, int* idx) {
   }
   return r;
 }
-//! The integers idx[l] as doubles (exact).
-template <int N>
-inline typename V<N>::d from_int(const int* idx) {
-#if defined(__AVX2__)
-  if constexpr (N == 4)
-    return reinterpret_cast<typename V<N>::d>(_mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(idx))));
-#endif
-  typename V<N>::d r;
-  for (int l = 0; l < N; ++l) r[l] = idx[l];
-  return r;
-}
 //! table[idx[l]] lane by lane.
 template <int N>
 inline typename V<N>::d gather(const double* table, const int* idx) {
