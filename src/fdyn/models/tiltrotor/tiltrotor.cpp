@@ -25,14 +25,6 @@ Mat3 point_inertia(double m, const Vec3& r) { return m * (r.squaredNorm() * Mat3
 
 TiltrotorVehicle::TiltrotorVehicle(TiltrotorParams p) : p_(std::move(p)) {
   n_rotor_ = p_.rotor[0]->state_size();
-  const Vec3 a0(1.0, 0.0, 0.0);
-  for (int side = 0; side < 2; ++side) {
-    const double s = side == 0 ? -1.0 : 1.0;
-    const Vec3 pivot(p_.pivot_right_b.x(), p_.pivot_right_b.y(), s * p_.pivot_right_b.z());
-    nacelle_r0_[side] = pivot + p_.nacelle_cg_arm * a0;
-    nacelle_point0_[side] = point_inertia(p_.nacelle_mass, nacelle_r0_[side]);
-  }
-  nacelle_own0_ = p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a0 * a0.transpose();
   for (const auto& [n, u] : rigid_body_state_names()) states_.push_back({n, u});
   states_.push_back({"delta_nacelle", "rad", "nacelle angle (90 deg helicopter, 0 airplane)"});
   states_.push_back({"rotor_speed", "rad/s", "rotor speed (both rotors)"});
@@ -134,16 +126,18 @@ void TiltrotorVehicle::mass_direct(double delta, Vec3& cg_b, Mat3& J) const {
   // Structural origin = CG at delta = 0, where J = inertia_airplane ([paper]).
   Vec3 shift = Vec3::Zero();
   Mat3 JO = p_.inertia_airplane;  // about the structural origin, updated for the moving nacelles
-  const double cd = std::cos(delta), sd = std::sin(delta);
-  const Vec3 a(cd, sd, 0.0);
-  // The nacelle's own inertia is the same on both sides; the delta = 0 terms are constants.
-  const Mat3 In = p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a * a.transpose();
+  // The nacelle's own inertia (the same on both sides) with its axis along a.
+  auto own = [&](const Vec3& a) {
+    return Mat3(p_.nacelle_I_trans * Mat3::Identity() + (p_.nacelle_I_axial - p_.nacelle_I_trans) * a * a.transpose());
+  };
+  const Vec3 a(std::cos(delta), std::sin(delta), 0.0), a0(1.0, 0.0, 0.0);
+  const Mat3 In = own(a), In0 = own(a0);
   for (int side = 0; side < 2; ++side) {
     const double s = side == 0 ? -1.0 : 1.0;
     const Vec3 pivot(p_.pivot_right_b.x(), p_.pivot_right_b.y(), s * p_.pivot_right_b.z());
-    const Vec3 r = pivot + p_.nacelle_cg_arm * a;
-    shift += p_.nacelle_mass * (r - nacelle_r0_[side]);
-    JO += point_inertia(p_.nacelle_mass, r) - nacelle_point0_[side] + In - nacelle_own0_;
+    const Vec3 r = pivot + p_.nacelle_cg_arm * a, r0 = pivot + p_.nacelle_cg_arm * a0;
+    shift += p_.nacelle_mass * (r - r0);
+    JO += point_inertia(p_.nacelle_mass, r) - point_inertia(p_.nacelle_mass, r0) + In - In0;
   }
   cg_b = shift / p_.mass;
   J = JO - point_inertia(p_.mass, cg_b);

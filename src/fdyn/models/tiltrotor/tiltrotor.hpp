@@ -137,11 +137,6 @@ class TiltrotorVehicle final : public Vehicle {
 
  private:
   TiltrotorParams p_;
-  //! Nacelle terms of mass_at() at delta = 0 (constants): CG positions, their point inertias, the
-  //! nacelle's own inertia tensor. [0] left, [1] right.
-  std::array<Vec3, 2> nacelle_r0_{};
-  std::array<Mat3, 2> nacelle_point0_{};
-  Mat3 nacelle_own0_ = Mat3::Zero();
   //! mass_at() = sum_k f_k(delta) (cg[k], J[k]) with f = (1, cos, sin, cos^2, cos sin).
   static constexpr int kMassTerms = 5;
   struct MassTerms {
