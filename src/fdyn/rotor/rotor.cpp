@@ -372,32 +372,39 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
   double thrust_aero = 0.0, m_c = 0.0, m_s = 0.0, torque = 0.0;
   int evals = 0;
 
+  // Per-blade terms in components. With the blade's azimuth (cp, sp) and flap angle (cb, sb), in
+  // shaft axes: e_r = (-cp, 0, s sp), e_t = (sp, 0, s cp), n = -sb e_r + cb e_y = (sb cp, cb, -s sb sp),
+  // b = cb e_r + sb e_y = (-cb cp, sb, s cb sp); e_r x e_t = s e_y and e_r x e_y = (-s sp, 0, -cp).
+  const double wd_sx = s * wd.x(), wd_z = wd.z();
+  const double w2_sx = 2.0 * W * s * w.x(), w2_z = 2.0 * W * w.z();
+  const double cf_s = W * W * e * I.s_beta, cf_i = W * W * I.i_beta;  // centrifugal restoring moment
+  const double cr_m = W * W * I.mass * e, cr_s = W * W * I.s_beta;     // centrifugal force at the hinge
   auto flap_accel = [&](const BladeTrig& tr, double beta, const BladeResult& br, double& G_out) {
     const double cp = tr.cp, sp = tr.sp, cb = tr.cb, sb = tr.sb;
-    const double G = -s * wd.x() * sp - wd.z() * cp + 2.0 * W * (-s * w.x() * cp + w.z() * sp);
-    const Vec3 er(-cp, 0.0, s * sp);
-    const Vec3 n = -sb * er + cb * Vec3::UnitY();
-    const double f_n = fsp.dot(n);
+    const double G = -wd_sx * sp - wd_z * cp + (-w2_sx * cp + w2_z * sp);
+    const double f_n = (fsp.x() * cp - s * fsp.z() * sp) * sb + fsp.y() * cb;  // f . n
     G_out = G;
     return (br.m_flap - p_.flap_spring * (beta - p_.precone) - I.s_beta * f_n - I.i_beta_a * G -
-            W * W * sb * (e * I.s_beta + I.i_beta * cb)) / I.i_beta;  // centrifugal restoring moment
+            sb * (cf_s + cf_i * cb)) / I.i_beta;
   };
-  // Accumulates the hub force/moment of one blade (weight = number of blades it represents).
+  // Accumulates the hub force/moment of one blade (weight = number of blades it represents): the
+  // aerodynamic force ft e_t + fn n + fb b, the blade's inertial shear from flapping and shaft motion
+  // -(S_beta beta_ddot + int m r dr G) n and the centrifugal force at the hinge along e_r, together
+  // ft e_t + a_r e_r + a_y e_y; the moment e e_r x F + s m_lag n - s K (beta - beta_p) e_t.
   auto add_blade = [&](const BladeTrig& tr, double beta, double beta_ddot, double G, const BladeResult& br,
                        double wgt) {
     const double cp = tr.cp, sp = tr.sp, cb = tr.cb, sb = tr.sb;
-    const Vec3 er(-cp, 0.0, s * sp), et(sp, 0.0, s * cp);
-    const Vec3 n = -sb * er + cb * Vec3::UnitY();
-    const Vec3 b = cb * er + sb * Vec3::UnitY();
-    const Vec3 f_aero = br.ft * et + br.fn * n + br.fb * b;
-    // Blade inertial shear from flapping and shaft motion; centrifugal force at the hinge.
-    const Vec3 f_in = -(I.s_beta * beta_ddot + sa_axis * G) * n + W * W * (I.mass * e + I.s_beta * cb) * er;
-    const Vec3 ftot = f_aero + f_in;
-    const Vec3 a_flap = -s * et;  // flap-up rotation axis
-    const Vec3 m = e * er.cross(ftot) + s * br.m_lag * n + p_.flap_spring * (beta - p_.precone) * a_flap;
-    F += wgt * ftot;
-    M += wgt * m;
-    thrust_aero += wgt * f_aero.y();
+    const double f_nn = br.fn - (I.s_beta * beta_ddot + sa_axis * G);  // along n
+    const double a_r = -f_nn * sb + br.fb * cb + (cr_m + cr_s * cb);
+    const double a_y = f_nn * cb + br.fb * sb;
+    const double ks = p_.flap_spring * (beta - p_.precone);
+    F.x() += wgt * (br.ft * sp - a_r * cp);
+    F.y() += wgt * a_y;
+    F.z() += wgt * (s * (br.ft * cp + a_r * sp));
+    M.x() += wgt * (s * ((br.m_lag * sb * cp - ks * sp) - e * a_y * sp));
+    M.y() += wgt * (s * (e * br.ft + br.m_lag * cb));
+    M.z() += wgt * (-e * a_y * cp - br.m_lag * sb * sp - ks * cp);
+    thrust_aero += wgt * (br.fn * cb + br.fb * sb);
     m_c += wgt * br.m_rt * cp;
     m_s += wgt * br.m_rt * sp;
     torque += wgt * br.q_shaft;

@@ -118,9 +118,28 @@ void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in
 
 void RotorModel::accel_blade(double cp, double sp, double cb, double sb, int k, AccelLoadSums& sums,
                              RotorAccelerationResponse& r) const {
-  const AccelStation st = accel_station(cp, sp, cb, sb);
-  for (int c = 0; c < 6; ++c) r.flap(k, c) = st.dQ[c];
-  accel_add_load(st, st.dQ, 1.0, sums);
+  // An individual blade's flap acceleration responds to the hub inputs a by the row dQ, and its
+  // hub loads by u g^T a with g = S_beta dQ + int m r dr dG (the shear -n g^T, its moment about the
+  // hub e e_r x (-n) g^T = -e cb q g^T): a rank-one term per blade. With q = e_r x e_y = (-s sp, 0,
+  // -cp) = dG/d omega_dot_s and n = (sb cp, cb, -s sb sp) = d f_n / d specific_force_s,
+  // dQ = -(I_beta_a q, S_beta n) / I_beta and g = ((int m r dr - S_beta I_beta_a / I_beta) q, -S_beta^2 / I_beta n).
+  const double s = p_.sense, e = p_.hinge_offset;
+  const BladeInertia& I = inertia_;
+  const double ka = I.i_beta_a / I.i_beta, ks = I.s_beta / I.i_beta;
+  const double c1 = (I.s_beta + e * I.mass) - I.s_beta * ka, c2 = I.s_beta * ks;
+  const double q0 = -s * sp, q2 = -cp;
+  const double n0 = sb * cp, n1 = cb, n2 = -s * sb * sp;
+  r.flap(k, 0) = -ka * q0;
+  r.flap(k, 1) = 0.0;
+  r.flap(k, 2) = -ka * q2;
+  r.flap(k, 3) = -ks * n0;
+  r.flap(k, 4) = -ks * n1;
+  r.flap(k, 5) = -ks * n2;
+  const double g[kAccelColumns] = {c1 * q0, 0.0, c1 * q2, -c2 * n0, -c2 * n1, -c2 * n2};
+  const double ecb = e * cb;
+  const double u[6] = {-n0, -n1, -n2, -ecb * q0, 0.0, -ecb * q2};
+  for (int j = 0; j < 6; ++j)
+    for (int c = 0; c < kAccelColumns; ++c) sums.row[j][c] += u[j] * g[c];
 }
 
 }  // namespace fdyn

@@ -15,18 +15,19 @@ void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double b
                              const InflowField& f, BladeResult& out) const {
   const double s = p_.sense, e = p_.hinge_offset, W = in.omega, vtip = W * p_.radius;
   const double cp = tr.cp, sp = tr.sp, cb = tr.cb, sb = tr.sb;
-  const Vec3 er(-cp, 0.0, s * sp), et(sp, 0.0, s * cp);
-  const Vec3 n = -sb * er + cb * Vec3::UnitY();
-  const Vec3 b = cb * er + sb * Vec3::UnitY();
+  // Blade axes in shaft axes: e_r = (-cp, 0, s sp), e_t = (sp, 0, s cp), n = -sb e_r + cb e_y,
+  // b = cb e_r + sb e_y; the projections below are written out in these components.
   const Vec3& V = in.v_air_s;
   const Vec3& w = in.omega_s;
-  const double w_er = w.dot(er), w_et = w.dot(et), wy = w.y();
+  const double w_er = -w.x() * cp + s * w.z() * sp, w_et = w.x() * sp + s * w.z() * cp, wy = w.y();
+  const double V_r = -(V.x() * cp - s * V.z() * sp);  // V . e_r
+  const double V_et = V.x() * sp + s * V.z() * cp, V_n = V.y() * cb - V_r * sb, V_b = V_r * cb + V.y() * sb;
   // Element velocities, linear in rho = r - e (derivation in README.md):
-  const double T0 = V.dot(et) + s * e * wy + W * e;
+  const double T0 = V_et + s * e * wy + W * e;
   const double T1 = s * cb * wy - s * sb * w_er + W * cb;
-  const double P0 = V.dot(n) - s * e * cb * w_et;
+  const double P0 = V_n - s * e * cb * w_et;
   const double P1 = -s * w_et + beta_dot;
-  const double R0 = -V.dot(b) + s * e * sb * w_et;
+  const double R0 = -V_b + s * e * sb * w_et;
   const double theta_b = in.collective + in.cyclic_cos * cp + in.cyclic_sin * sp - k_delta3_ * beta;
   const double rho_air = in.density, inv_a = 1.0 / in.speed_of_sound;
   const rotor_detail::SectionLookup& tab = lookup_;
