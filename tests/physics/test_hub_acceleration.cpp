@@ -44,6 +44,7 @@ void check_response_against_differences(const RotorModel& m) {
   }
   RotorAccelerationResponse r;
   m.acceleration_response(x, in0, r);
+  const Eigen::Matrix<double, 6, 6> A = r.load();
   for (int c = 0; c < 6; ++c) {
     RotorInput ip = in0, im = in0;
     const double h = 1.0;  // exact for an affine function; large to keep round-off small
@@ -54,9 +55,9 @@ void check_response_against_differences(const RotorModel& m) {
     m.evaluate(x, ip, dp, lp);
     m.evaluate(x, im, dm, lm);
     for (int j = 0; j < 3; ++j) {
-      EXPECT_NEAR((lp.force_s[j] - lm.force_s[j]) / (2 * h), r.load(j, c), 1e-7 * (1.0 + std::abs(r.load(j, c))))
+      EXPECT_NEAR((lp.force_s[j] - lm.force_s[j]) / (2 * h), A(j, c), 1e-7 * (1.0 + std::abs(A(j, c))))
           << "force " << j << " col " << c;
-      EXPECT_NEAR((lp.moment_s[j] - lm.moment_s[j]) / (2 * h), r.load(3 + j, c), 1e-7 * (1.0 + std::abs(r.load(3 + j, c))))
+      EXPECT_NEAR((lp.moment_s[j] - lm.moment_s[j]) / (2 * h), A(3 + j, c), 1e-7 * (1.0 + std::abs(A(3 + j, c))))
           << "moment " << j << " col " << c;
     }
     for (int k = 0; k < m.n_flap(); ++k)
@@ -70,7 +71,8 @@ void check_response_against_differences(const RotorModel& m) {
   RotorLoads l1, l2;
   m.evaluate(x, in0, d1, l1);
   m.evaluate(x, in0, d2, l2, &r2);
-  EXPECT_TRUE(r2.load == r.load);
+  EXPECT_EQ(r2.rank, r.rank);
+  EXPECT_TRUE(r2.u.leftCols(r.rank) == r.u.leftCols(r.rank) && r2.g.leftCols(r.rank) == r.g.leftCols(r.rank));
   EXPECT_TRUE(r2.flap == r.flap);
   EXPECT_TRUE(l2.force_s == l1.force_s && l2.moment_s == l1.moment_s && l2.torque == l1.torque);
   for (int k = 0; k < m.n_flap(); ++k) EXPECT_EQ(d2.beta_dot[k], d1.beta_dot[k]);

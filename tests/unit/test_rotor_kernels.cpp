@@ -211,7 +211,7 @@ TEST(RotorKernels, RotorEvaluationIsTheSameAtEveryLevel) {
         EXPECT_EQ(l0.moment_s[j], l1.moment_s[j]);
       }
       EXPECT_EQ(l0.torque, l1.torque);
-      EXPECT_TRUE(a0.load == a1.load);
+      EXPECT_TRUE(a0.load() == a1.load());
       EXPECT_TRUE(a0.flap == a1.flap);
     }
   }

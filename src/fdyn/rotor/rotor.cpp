@@ -283,10 +283,9 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
   }
   // The acceleration response of the individual blades is filled in the blade loop below.
   const bool accel_blades = accel && p_.options.load_form == LoadForm::individual_blades;
-  AccelLoadSums accel_sums;
   if (accel_blades) {
-    accel_sums = AccelLoadSums{};
     accel->flap.setZero();
+    accel->rank = p_.n_blades;
   } else if (accel) {
     acceleration_response(x, in, *accel);
   }
@@ -419,7 +418,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       tr.cp = ca * blade_cos_[k] - sa * blade_sin_[k];
       tr.sp = sa * blade_cos_[k] + ca * blade_sin_[k];
       sincos_small(x.beta[k], tr.sb, tr.cb);
-      if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, accel_sums, *accel);
+      if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, *accel);
       BladeResult br{};
       blade_loads(in, tr, x.beta[k], x.beta_dot[k], fld, br);
       evals += n_el_;
@@ -432,7 +431,6 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       b1c += 2.0 * x.beta[k] * tr.cp / N;
       b1s += 2.0 * x.beta[k] * tr.sp / N;
     }
-    if (accel_blades) accel_store(accel_sums, *accel);
     L.a0 = b0;
     if (N >= 3) {
       L.a1 = -b1c;

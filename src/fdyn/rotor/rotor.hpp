@@ -167,10 +167,22 @@ struct RotorLoads {
 
 //! Linear response of one rotor evaluation to the hub's acceleration inputs (eq. 3 inertial terms).
 //! Columns: [omega_dot_s (3), specific_force_s (3)] of RotorInput.
+//! The load response is kept as a sum of outer products, load = sum_{k < rank} u_k g_k^T: an
+//! individual blade's hub loads respond to the hub's acceleration through its flap acceleration and
+//! its own inertia along one direction, so each blade adds one term (rank = blades); the revolution
+//! average stores the matrix itself (u_k the unit vectors, g_k its rows, rank 6).
 struct RotorAccelerationResponse {
-  Eigen::Matrix<double, 6, 6> load;  //!< d[force_s; moment_s] / d[omega_dot_s; specific_force_s]
+  int rank = 0;
+  Eigen::Matrix<double, 6, kRotorMaxBlades> u;  //!< load-space vectors u_k (columns 0..rank-1)
+  Eigen::Matrix<double, 6, kRotorMaxBlades> g;  //!< input-space vectors g_k (columns 0..rank-1)
   //! d(beta_ddot)/d[...]: rows 0..n_flap()-1 (individual blades: per blade; average: beta_0, 1c, 1s).
   Eigen::Matrix<double, kRotorMaxBlades, 6> flap;
+  //! d[force_s; moment_s] / d[omega_dot_s; specific_force_s] = sum_k u_k g_k^T.
+  Eigen::Matrix<double, 6, 6> load() const {
+    Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+    for (int k = 0; k < rank; ++k) m += u.col(k) * g.col(k).transpose();
+    return m;
+  }
 };
 
 class RotorModel {
@@ -247,17 +259,16 @@ class RotorModel {
   struct AccelStation {  //!< one blade station's terms of acceleration_response()
     double er[3], n[3], dG[kAccelColumns], dQ[kAccelColumns];
   };
-  //! The hub-load rows of RotorAccelerationResponse::load as they are summed over the blades: row
-  //! by row (columns contiguous, for the two-lane sums), copied into the matrix at the end.
+  //! The revolution average's load response as it is summed over the azimuth stations: row by row
+  //! (columns contiguous, for the two-lane sums), stored as the response's rows at the end.
   struct AccelLoadSums {
     double row[6][kAccelColumns];
   };
   AccelStation accel_station(double cp, double sp, double cb, double sb) const;
   void accel_add_load(const AccelStation& st, const double* dbdd, double wgt, AccelLoadSums& sums) const;
-  static void accel_store(const AccelLoadSums& sums, RotorAccelerationResponse& r);
-  //! Individual blade k at azimuth cos/sin cp, sp and flap cos/sin cb, sb into sums and r.flap.
-  void accel_blade(double cp, double sp, double cb, double sb, int k, AccelLoadSums& sums,
-                   RotorAccelerationResponse& r) const;
+  //! Individual blade k at azimuth cos/sin cp, sp and flap cos/sin cb, sb: its rank-one load term
+  //! (column k of r.u, r.g) and its row of r.flap.
+  void accel_blade(double cp, double sp, double cb, double sb, int k, RotorAccelerationResponse& r) const;
   void init(bool build_lookup = true);
   void blade_loads(const RotorInput& in, const BladeTrig& trig, double beta, double beta_dot,
                    const InflowField& inflow, BladeResult& out) const;

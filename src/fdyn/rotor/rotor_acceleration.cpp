@@ -15,9 +15,9 @@ namespace fdyn {
 // Columns: [omega_dot_s (3), specific_force_s (3)]. Per blade station, with the same kinematics as
 // evaluate(): G = -s wdot_x sin psi - wdot_z cos psi (+ terms in omega, not acceleration),
 // f_n = f . n, beta_ddot = (... - S_beta f_n - I_beta_a G) / I_beta, hub shear -(S_beta beta_ddot
-// + int m r dr G) n, hinge moment e e_r x shear. Written out component by component, the six columns
-// two per SIMD vector (math/simd_lanes.hpp) and the load rows summed row by row (AccelLoadSums): the
-// operations of the former vector form in the same order, so the same results.
+// + int m r dr G) n, hinge moment e e_r x shear. The revolution average's stations: written out
+// component by component, the six columns two per SIMD vector (math/simd_lanes.hpp) and the load
+// rows summed row by row (AccelLoadSums). An individual blade: its rank-one term (accel_blade).
 RotorModel::AccelStation RotorModel::accel_station(double cp, double sp, double cb, double sb) const {
   namespace sl = simd_lanes;
   using vd = sl::V<2>::d;
@@ -62,14 +62,9 @@ void RotorModel::accel_add_load(const AccelStation& st, const double* dbdd, doub
   }
 }
 
-void RotorModel::accel_store(const AccelLoadSums& sums, RotorAccelerationResponse& r) {
-  for (int c = 0; c < 6; ++c)
-    for (int j = 0; j < 6; ++j) r.load(j, c) = sums.row[j][c];
-}
 
 void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in, RotorAccelerationResponse& r) const {
   const int N = p_.n_blades;
-  AccelLoadSums sums{};
   r.flap.setZero();
   if (p_.options.load_form == LoadForm::individual_blades) {
     const double ca = std::cos(in.azimuth), sa = std::sin(in.azimuth);
@@ -78,9 +73,11 @@ void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in
       const double sp = sa * blade_cos_[k] + ca * blade_sin_[k];
       double sb, cb;
       sincos_small(x.beta[k], sb, cb);  // as RotorModel::evaluate
-      accel_blade(cp, sp, cb, sb, k, sums, r);
+      accel_blade(cp, sp, cb, sb, k, r);
     }
+    r.rank = N;
   } else {
+    AccelLoadSums sums{};
     const int Np = p_.options.n_azimuth;
     double q0[6] = {}, qc[6] = {}, qs[6] = {};
     auto station = [&](int j) {
@@ -112,12 +109,15 @@ void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in
       for (int c = 0; c < 6; ++c) dbdd[c] = q0[c] + qc[c] * cp + qs[c] * sp;
       accel_add_load(st, dbdd, wgt, sums);
     }
+    r.rank = 6;
+    for (int j = 0; j < 6; ++j) {
+      r.u.col(j) = Eigen::Matrix<double, 6, 1>::Unit(j);
+      for (int c = 0; c < 6; ++c) r.g(c, j) = sums.row[j][c];
+    }
   }
-  accel_store(sums, r);
 }
 
-void RotorModel::accel_blade(double cp, double sp, double cb, double sb, int k, AccelLoadSums& sums,
-                             RotorAccelerationResponse& r) const {
+void RotorModel::accel_blade(double cp, double sp, double cb, double sb, int k, RotorAccelerationResponse& r) const {
   // An individual blade's flap acceleration responds to the hub inputs a by the row dQ, and its
   // hub loads by u g^T a with g = S_beta dQ + int m r dr dG (the shear -n g^T, its moment about the
   // hub e e_r x (-n) g^T = -e cb q g^T): a rank-one term per blade. With q = e_r x e_y = (-s sp, 0,
@@ -135,11 +135,21 @@ void RotorModel::accel_blade(double cp, double sp, double cb, double sb, int k, 
   r.flap(k, 3) = -ks * n0;
   r.flap(k, 4) = -ks * n1;
   r.flap(k, 5) = -ks * n2;
-  const double g[kAccelColumns] = {c1 * q0, 0.0, c1 * q2, -c2 * n0, -c2 * n1, -c2 * n2};
+  double* g = r.g.col(k).data();
+  g[0] = c1 * q0;
+  g[1] = 0.0;
+  g[2] = c1 * q2;
+  g[3] = -c2 * n0;
+  g[4] = -c2 * n1;
+  g[5] = -c2 * n2;
   const double ecb = e * cb;
-  const double u[6] = {-n0, -n1, -n2, -ecb * q0, 0.0, -ecb * q2};
-  for (int j = 0; j < 6; ++j)
-    for (int c = 0; c < kAccelColumns; ++c) sums.row[j][c] += u[j] * g[c];
+  double* u = r.u.col(k).data();
+  u[0] = -n0;
+  u[1] = -n1;
+  u[2] = -n2;
+  u[3] = -ecb * q0;
+  u[4] = 0.0;
+  u[5] = -ecb * q2;
 }
 
 }  // namespace fdyn

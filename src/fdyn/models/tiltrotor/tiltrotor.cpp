@@ -309,8 +309,9 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   // a_s = a_s0 + B_i y with B_i = [[0, C_sb], [C_sb, -C_sb [r_hub]x]] and its loads change by
   // A_i (B_i y) (exactly: evaluate() is affine in a_s); in body axes about the CG that is
   // T_i A_i B_i y with T_i = [[C_bs, 0], [[r_hub]x C_bs, C_bs]]. Newton-Euler then reads
-  // (D - K) y = [F0; M0 - omega x J omega - J-dot omega], D = diag(m I, J), K = sum T_i A_i B_i.
-  HubCoupling hc[2];  // AB_i = A_i B_i, TAB_i = T_i A_i B_i from the 3x3 blocks (hub_coupling.hpp)
+  // (D - K) y = [F0; M0 - omega x J omega - J-dot omega], D = diag(m I, J), K = sum T_i A_i B_i
+  // (from the rotors' rank-one terms, hub_coupling.hpp).
+  HubCoupling hc[2];
   Mat6 K = Mat6::Zero();
   auto cross_mat = [](const Vec3& r) {
     Mat3 X;
@@ -319,8 +320,8 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   };
   if (p_.hub_acceleration) {
     for (int i = 0; i < 2; ++i) {
-      hub_coupling(poses[i].C_bs, cross_mat(poses[i].hub_b), e.accel_response[i].load, hc[i]);
-      K += hc[i].TAB;
+      hc[i] = hub_coupling(poses[i].C_bs, cross_mat(poses[i].hub_b));
+      hub_coupling_add(hc[i], e.accel_response[i], K);
     }
   }
   for (int i = 0; i < 2; ++i) loads_to_body(poses[i], e.rotor[i], e.rotor_b[i].force_b, e.rotor_b[i].moment_b);
@@ -340,20 +341,20 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
     e.omega_dot_b = y.tail<3>();
     for (int i = 0; i < 2; ++i) {
       const RotorModel& rm = *p_.rotor[i];
-      const Vec6 dl = hc[i].AB * y;  // change of the shaft-axis hub loads
+      const Vec6 da = hub_coupling_input(hc[i], y);  // change of the hub inputs
+      const Vec6 dl = hub_coupling_load_change(e.accel_response[i], da);  // of the shaft-axis hub loads
       RotorLoads& L = e.rotor[i];
       L.force_s += dl.head<3>();
       L.moment_s += dl.tail<3>();
       L.thrust = L.force_s.y();
       L.h_force = -L.force_s.x();
       L.side_force = rm.params().sense * L.force_s.z();
-      const Vec6 db = hc[i].TAB * y;
+      const Vec6 db = hub_coupling_output(hc[i], dl);
       e.rotor_b[i].force_b += db.head<3>();
       e.rotor_b[i].moment_b += db.tail<3>();
       e.force_b += db.head<3>();
       e.moment_b += db.tail<3>();
       // The flap accelerations of the same evaluation, and the hub inputs the rotor has now seen.
-      const Vec6 da = hub_coupling_input(hc[i], y);
       const Eigen::Matrix<double, kRotorMaxBlades, 1> dbdd = e.accel_response[i].flap * da;
       for (int k = 0; k < rm.n_flap(); ++k) rsdot[i].beta_dot[k] += dbdd(k);
       rin[i].omega_dot_s += da.head<3>();
