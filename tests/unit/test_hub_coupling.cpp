@@ -60,7 +60,7 @@ TEST(HubCoupling, FactoredMapsEqualTheDenseProducts) {
         scale_u = std::max(scale_u, std::abs(resp.u(i, k)));
         scale_g = std::max(scale_g, std::abs(resp.g(i, k)));
       }
-    const HubCoupling h = hub_coupling(C_bs, R);
+    const HubCoupling h = hub_coupling(C_bs, r);
     const Dense d = dense(C_bs, R);
     const double s_r = 1.0 + r.norm();  // scale of B and T entries
     Vec6 y, l;
@@ -82,10 +82,10 @@ TEST(HubCoupling, FactoredMapsEqualTheDenseProducts) {
   }
 }
 
-TEST(HubCoupling, RigidBodyKinematicsOfTheBlocks) {
+TEST(HubCoupling, RigidBodyKinematicsOfTheMaps) {
   const Mat3 C_bs = Eigen::AngleAxisd(0.7, Vec3(0.3, 0.9, -0.2).normalized()).toRotationMatrix();
   const Vec3 r(1.5, 0.8, -4.0);
-  const HubCoupling h = hub_coupling(C_bs, cross_matrix(r));
+  const HubCoupling h = hub_coupling(C_bs, r);
   // y = [f; omega_dot]: the hub sees omega_dot (shaft axes) and f + omega_dot x r.
   const Vec3 f(0.4, -9.0, 1.2), wd(0.3, -0.5, 0.9);
   Vec6 y;
@@ -96,13 +96,15 @@ TEST(HubCoupling, RigidBodyKinematicsOfTheBlocks) {
     EXPECT_NEAR(a(i), wd_s(i), 1e-12);
     EXPECT_NEAR(a(3 + i), f_s(i), 1e-12);
   }
-  // T's blocks applied to shaft-axis hub loads [F_s; M_s] give the body loads [F_b; M_b + r x F_b].
+  // T applied to shaft-axis hub loads [F_s; M_s] gives the body loads [F_b; M_b + r x F_b].
   const Vec3 F_s(100.0, 2000.0, -50.0), M_s(30.0, -400.0, 12.0);
   const Vec3 F_b = C_bs * F_s, M_b = C_bs * M_s + r.cross(F_b);
-  const Vec3 F_t = h.C_bs * F_s, M_t = h.RC * F_s + h.C_bs * M_s;
+  Vec6 l;
+  l << F_s, M_s;
+  const Vec6 t = hub_coupling_output(h, l);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(F_t(i), F_b(i), 1e-9);
-    EXPECT_NEAR(M_t(i), M_b(i), 1e-9);
+    EXPECT_NEAR(t(i), F_b(i), 1e-9);
+    EXPECT_NEAR(t(3 + i), M_b(i), 1e-9);
   }
 }
 

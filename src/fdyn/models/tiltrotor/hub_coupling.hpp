@@ -1,6 +1,6 @@
 #pragma once
 //! The rotor/body acceleration coupling of one rotor (TiltrotorVehicle::evaluate, eq. 3), from the
-//! 3x3 blocks of its two maps. With the shaft/body rotation C_bs, C_sb = C_bs^T and R = [r_hub]x
+//! blocks of its two maps. With the shaft/body rotation C_bs, C_sb = C_bs^T and R = [r_hub]x
 //! (hub position from the CG, body axes):
 //!   B = [[0, C_sb], [C_sb, -C_sb R]]   body accelerations y -> hub inputs of the rotor,
 //!   T = [[C_bs, 0], [R C_bs, C_bs]]    shaft-axis hub loads -> body loads about the CG.
@@ -17,49 +17,68 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 struct HubCoupling {
-  Mat3 C_bs, C_sb;  //!< shaft -> body, body -> shaft
-  Mat3 RC;          //!< R C_bs
-  Mat3 nCR;         //!< -C_sb R
+  Mat3 C_bs;    //!< shaft -> body
+  Vec3 r_hub;   //!< [m] hub position from the CG, body axes (R = [r_hub]x)
 };
 
-//! The blocks of B and T from the rotation and the cross-product matrix of the hub position.
-inline HubCoupling hub_coupling(const Mat3& C_bs, const Mat3& R) {
-  HubCoupling h;
-  h.C_bs = C_bs;
-  h.C_sb = C_bs.transpose();
-  h.RC = R * C_bs;
-  h.nCR = -h.C_sb * R;
-  return h;
-}
+//! The maps of one rotor from its rotation and hub position: R v = r_hub x v, so -C_sb R w =
+//! C_sb (w x r_hub) and R C_bs v = r_hub x (C_bs v); no 3x3 products are formed.
+inline HubCoupling hub_coupling(const Mat3& C_bs, const Vec3& r_hub) { return HubCoupling{C_bs, r_hub}; }
 
-//! B y (the change of the rotor's hub inputs [omega_dot_s; specific_force_s]).
+namespace hub_coupling_detail {
+inline Vec3 mul(const Mat3& C, double x, double y, double z) {  // C (x, y, z)
+  return Vec3(C(0, 0) * x + C(0, 1) * y + C(0, 2) * z, C(1, 0) * x + C(1, 1) * y + C(1, 2) * z,
+              C(2, 0) * x + C(2, 1) * y + C(2, 2) * z);
+}
+inline Vec3 mul_t(const Mat3& C, double x, double y, double z) {  // C^T (x, y, z)
+  return Vec3(C(0, 0) * x + C(1, 0) * y + C(2, 0) * z, C(0, 1) * x + C(1, 1) * y + C(2, 1) * z,
+              C(0, 2) * x + C(1, 2) * y + C(2, 2) * z);
+}
+inline Vec3 cross(const Vec3& a, const Vec3& b) {
+  return Vec3(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x());
+}
+}  // namespace hub_coupling_detail
+
+//! B y (the change of the rotor's hub inputs [omega_dot_s; specific_force_s]):
+//! [C_sb omega_dot; C_sb (f + omega_dot x r_hub)].
 inline Vec6 hub_coupling_input(const HubCoupling& h, const Vec6& y) {
-  Vec6 d;
-  d.head<3>() = h.C_sb * y.tail<3>();
-  d.tail<3>() = h.C_sb * y.head<3>() + h.nCR * y.tail<3>();
-  return d;
+  namespace d = hub_coupling_detail;
+  const Vec3 wd(y(3), y(4), y(5));
+  const Vec3 f = Vec3(y(0), y(1), y(2)) + d::cross(wd, h.r_hub);
+  const Vec3 a = d::mul_t(h.C_bs, wd.x(), wd.y(), wd.z()), b = d::mul_t(h.C_bs, f.x(), f.y(), f.z());
+  Vec6 out;
+  out << a, b;
+  return out;
 }
 
-//! B^T g (an input-space row of the rotor's response, seen from the body accelerations).
+//! B^T g (an input-space row of the rotor's response, seen from the body accelerations):
+//! [C_bs g_f; C_bs g_w + r_hub x (C_bs g_f)] for g = [g_w; g_f].
 inline Vec6 hub_coupling_input_transpose(const HubCoupling& h, const Vec6& g) {
-  Vec6 d;
-  d.head<3>() = h.C_bs * g.tail<3>();
-  d.tail<3>() = h.C_bs * g.head<3>() + h.nCR.transpose() * g.tail<3>();
-  return d;
+  namespace d = hub_coupling_detail;
+  const Vec3 cf = d::mul(h.C_bs, g(3), g(4), g(5));
+  const Vec3 cw = d::mul(h.C_bs, g(0), g(1), g(2)) + d::cross(h.r_hub, cf);
+  Vec6 out;
+  out << cf, cw;
+  return out;
 }
 
-//! T l (shaft-axis hub loads [force_s; moment_s] -> body loads about the CG).
+//! T l (shaft-axis hub loads [force_s; moment_s] -> body loads about the CG):
+//! [C_bs l_f; r_hub x (C_bs l_f) + C_bs l_m].
 inline Vec6 hub_coupling_output(const HubCoupling& h, const Vec6& l) {
-  Vec6 d;
-  d.head<3>() = h.C_bs * l.head<3>();
-  d.tail<3>() = h.RC * l.head<3>() + h.C_bs * l.tail<3>();
-  return d;
+  namespace d = hub_coupling_detail;
+  const Vec3 f = d::mul(h.C_bs, l(0), l(1), l(2));
+  const Vec3 m = d::cross(h.r_hub, f) + d::mul(h.C_bs, l(3), l(4), l(5));
+  Vec6 out;
+  out << f, m;
+  return out;
 }
 
 //! K += T A B for the rotor's response A = sum_k u_k g_k^T.
 inline void hub_coupling_add(const HubCoupling& h, const RotorAccelerationResponse& r, Mat6& K) {
-  for (int k = 0; k < r.rank; ++k)
-    K.noalias() += hub_coupling_output(h, r.u.col(k)) * hub_coupling_input_transpose(h, r.g.col(k)).transpose();
+  for (int k = 0; k < r.rank; ++k) {
+    const Vec6 a = hub_coupling_output(h, r.u.col(k)), b = hub_coupling_input_transpose(h, r.g.col(k));
+    for (int c = 0; c < 6; ++c) K.col(c) += b(c) * a;
+  }
 }
 
 //! A B y: the change of the rotor's shaft-axis hub loads for the body accelerations y, given

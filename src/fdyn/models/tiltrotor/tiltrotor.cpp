@@ -313,14 +313,9 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   // (from the rotors' rank-one terms, hub_coupling.hpp).
   HubCoupling hc[2];
   Mat6 K = Mat6::Zero();
-  auto cross_mat = [](const Vec3& r) {
-    Mat3 X;
-    X << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
-    return X;
-  };
   if (p_.hub_acceleration) {
     for (int i = 0; i < 2; ++i) {
-      hc[i] = hub_coupling(poses[i].C_bs, cross_mat(poses[i].hub_b));
+      hc[i] = hub_coupling(poses[i].C_bs, poses[i].hub_b);
       hub_coupling_add(hc[i], e.accel_response[i], K);
     }
   }
