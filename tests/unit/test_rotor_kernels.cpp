@@ -133,6 +133,68 @@ TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
   EXPECT_EQ(compared_avx2, 3000);
 }
 
+// Several blades in one call, one per lane (rotor/blade_kernel.hpp BladesKernel): 1..8 random
+// blades of 2..64 elements sharing the rotor's terms (hinge offset, mean inflow, induced factor,
+// density, radial drag), each blade's sums equal with == to the scalar reference, at both levels;
+// part of the blades in reverse flow, with angles that need wrapping, a huge angle or U = 0.
+TEST(RotorKernels, BladesInLanesAreBitIdenticalToTheScalarLoop) {
+  const AirfoilPtr af = load_airfoil(kData + "airfoils/naca23012.yaml");
+  rotor_detail::SectionLookup lk;
+  lk.build(*af);
+  ASSERT_TRUE(lk.all_exact());
+  const bool have_avx2 = rotor_detail::simd_level_available(SimdLevel::avx2);
+  if (have_avx2) {
+    EXPECT_NE(rotor_detail::blades_kernel(SimdLevel::avx2), &rotor_detail::blades_kernel_baseline);
+  }
+  EXPECT_EQ(rotor_detail::blades_kernel(SimdLevel::baseline), &rotor_detail::blades_kernel_baseline);
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const int n = 2 + trial % 63;
+    const int blades = 1 + trial % 8;
+    const ElementArrays A =
+        blade_arrays(n, [&](int) { return 0.02 * (1.0 + 0.3 * u(g)); }, [&](int) { return 0.3 * u(g); });
+    BladeKernelInput in[8];
+    const double l0 = 0.05 * u(g);
+    for (int b = 0; b < blades; ++b) {
+      BladeKernelInput& bi = in[b];
+      bi = BladeKernelInput{};
+      bi.T0 = 30.0 * u(g);
+      bi.T1 = (trial + b) % 4 == 0 ? -80.0 * std::abs(u(g)) : 80.0 * u(g);
+      bi.P0 = 20.0 * u(g);
+      bi.P1 = 5.0 * u(g);
+      bi.R0 = 10.0 * u(g);
+      bi.theta_b = (trial + b) % 9 == 0 ? 7.0 * u(g) : (trial + b) % 23 == 0 ? 1e9 * u(g) : 0.4 * u(g);
+      bi.cb = std::cos(0.2 * u(g));
+      bi.sb = std::sin(0.2 * u(g));
+      bi.e = 0.1;
+      bi.l0 = l0;
+      bi.grad = 0.02 * u(g);
+      bi.kind = 200.0;
+      bi.rho_air = 1.1;
+      bi.radial_drag = trial % 2 == 0;
+      if ((trial + b) % 11 == 0) {  // U = 0 at some elements: skipped
+        bi.T0 = bi.T1 = bi.P1 = 0.0;
+        bi.grad = 0.0;
+        bi.P0 = -(bi.l0 + bi.grad * A.rbar[1]) * bi.kind * bi.cb;
+      }
+    }
+    BladeSums base[8], wide[8];
+    rotor_detail::blades_kernel_baseline(A, n, lk.grid_nodes(), in, blades, base);
+    if (have_avx2) rotor_detail::blades_kernel(SimdLevel::avx2)(A, n, lk.grid_nodes(), in, blades, wide);
+    for (int b = 0; b < blades; ++b) {
+      const BladeSums ref = scalar_reference(A, n, lk, *af, in[b]);
+      expect_same(base[b], ref, "baseline, blades in lanes");
+      if (have_avx2) expect_same(wide[b], ref, "avx2, blades in lanes");
+      ++compared;
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_EQ(compared, 4500);
+  if (!have_avx2) GTEST_SKIP() << "no AVX2 on this CPU: the baseline kernel was checked alone";
+}
+
 // A huge blade angle (beyond kWrapLimit: reduced by one remainder) gives the scalar reference's
 // finite sums at both levels; a non-finite one gives NaN sums, never an index outside the grid.
 TEST(RotorKernels, HugeAndNonFiniteAngles) {

@@ -11,6 +11,19 @@ void blade_kernel_baseline(const ElementArrays& el, int n_el, const double* grid
   blade_kernel_dispatch<2>(el, n_el, grid, in, out);
 }
 
+void blades_kernel_baseline(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
+                            int n_blades, BladeSums* out) {
+  blades_kernel_dispatch<2>(el, n_el, grid, in, n_blades, out);
+}
+
+BladesKernel blades_kernel(SimdLevel level) {
+#if defined(FDYN_HAVE_AVX2_KERNELS)
+  if (level == SimdLevel::avx2 && simd_level_available(level)) return &blades_kernel_avx2;
+#endif
+  (void)level;
+  return &blades_kernel_baseline;
+}
+
 BladeKernel blade_kernel(SimdLevel level) {
 #if defined(FDYN_HAVE_AVX2_KERNELS)
   if (level == SimdLevel::avx2 && simd_level_available(level)) return &blade_kernel_avx2;

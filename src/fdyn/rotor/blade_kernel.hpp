@@ -1,7 +1,8 @@
 #pragma once
 //! The blade-element kernel of the rotor (RotorModel::blade_loads, exact-angle theory with the
 //! airfoil's 0.25-deg grid): the elements of one blade, several per SIMD vector, and the seven blade
-//! sums in element order. Compiled twice: two lanes with the baseline instruction set
+//! sums in element order; or the blades of a rotor, one per lane (an individual-blade rotor
+//! evaluation: no sums across lanes). Compiled twice: two lanes with the baseline instruction set
 //! (blade_kernel.cpp) and four lanes with AVX2 (blade_kernel_avx2.cpp, its own compiler flag), the
 //! wider one chosen at run time when the CPU has it. Both repeat the scalar operations in the
 //! scalar order and sum in element order, so they are bit-identical (unit test). Plain data only
@@ -65,9 +66,21 @@ void blade_kernel_baseline(const ElementArrays& el, int n_el, const double* grid
 void blade_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput& in,
                        BladeSums& out);
 
+//! Several blades at once, one blade per lane (in[b], out[b] for b < n_blades): element by element,
+//! each lane summing in element order. Per blade these are the operations of BladeKernel in the
+//! same order, so the same results; the element constants are shared by the lanes and nothing is
+//! padded or reduced across lanes.
+using BladesKernel = void (*)(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
+                              int n_blades, BladeSums* out);
+void blades_kernel_baseline(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
+                            int n_blades, BladeSums* out);
+void blades_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
+                        int n_blades, BladeSums* out);
+
 using fdyn::SimdLevel;
 using fdyn::simd_level_available;
-//! The kernel of `level` (the baseline when the CPU lacks it).
+//! The kernels of `level` (the baseline when the CPU lacks it).
 BladeKernel blade_kernel(SimdLevel level);
+BladesKernel blades_kernel(SimdLevel level);
 
 }  // namespace fdyn::rotor_detail

@@ -11,5 +11,10 @@ void blade_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, co
   blade_kernel_dispatch<4>(el, n_el, grid, in, out);
 }
 
+void blades_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
+                        int n_blades, BladeSums* out) {
+  blades_kernel_dispatch<4>(el, n_el, grid, in, n_blades, out);
+}
+
 }  // namespace fdyn::rotor_detail
 #endif

@@ -87,6 +87,76 @@ inline void blade_kernel_lanes(const ElementArrays& A, int n_el, const double* g
   }
 }
 
+//! Blades in lanes: lane l holds blade b0 + l (lanes past the last blade repeat it and are not
+//! stored). The operations of blade_kernel_lanes on each lane, element by element in element order.
+template <int N, bool kRadialDrag>
+inline void blades_kernel_lanes(const ElementArrays& A, int n_el, const double* grid, const BladeKernelInput* in,
+                                int n_blades, BladeSums* out) {
+  namespace sl = simd_lanes;
+  using vd = typename sl::V<N>::d;
+  using vm = typename sl::V<N>::m;
+  const vd zero = sl::splat<N>(0.0);
+  const double e = in[0].e, l0 = in[0].l0, kind = in[0].kind, rho_air = in[0].rho_air;  // the rotor's
+  for (int b0 = 0; b0 < n_blades; b0 += N) {
+    vd T0, T1, P0, P1, R0, theta_b, cb, sb, grad;
+    for (int l = 0; l < N; ++l) {
+      const BladeKernelInput& bi = in[b0 + l < n_blades ? b0 + l : n_blades - 1];
+      T0[l] = bi.T0;
+      T1[l] = bi.T1;
+      P0[l] = bi.P0;
+      P1[l] = bi.P1;
+      R0[l] = bi.R0;
+      theta_b[l] = bi.theta_b;
+      cb[l] = bi.cb;
+      sb[l] = bi.sb;
+      grad[l] = bi.grad;
+    }
+    vd s_fn = zero, s_ft = zero, s_fb = zero, s_mf = zero, s_ml = zero, s_mr = zero, s_q = zero;
+    for (int k = 0; k < n_el; ++k) {
+      const double rho = A.rho[k], rbar = A.rbar[k], hcw = A.half_c_w[k];
+      const vd vi = (l0 + grad * rbar) * kind;
+      const vd UT = T0 + T1 * rho;
+      const vd UP = P0 + P1 * rho + vi * cb;
+      const vd U2 = UT * UT + UP * UP;
+      const vm skip = U2 < 1e-12;  // U = 0: element skipped
+      const vd U = sl::select<N>(skip, zero, sl::sqrt<N>(U2));
+      const vd al = theta_b + A.twist[k] - sl::atan2_fast<N>(UP, UT);
+      vd cl, cd;
+      grid_lookup<N>(grid, al, cl, cd);
+      const double rho_hcw = rho_air * hcw;
+      const vd q = rho_hcw * U;  // times U: 0.5 rho c U^2 dr / U
+      const vd fn = sl::select<N>(skip, zero, q * (cl * UT - cd * UP));
+      const vd ft = sl::select<N>(skip, zero, -q * (cd * UT + cl * UP));
+      s_fn = s_fn + fn;
+      s_ft = s_ft + ft;
+      if constexpr (kRadialDrag) s_fb = s_fb + sl::select<N>(skip, zero, rho_hcw * cd * U * (R0 - vi * sb));
+      s_mf = s_mf + rho * fn;
+      s_ml = s_ml + rho * ft;
+      s_mr = s_mr + A.r[k] * fn;
+      s_q = s_q - (e + rho * cb) * ft;
+    }
+    for (int l = 0; l < N && b0 + l < n_blades; ++l) {
+      BladeSums& r = out[b0 + l];
+      r.ft = s_ft[l];
+      r.fn = s_fn[l];
+      r.fb = s_fb[l];
+      r.m_flap = s_mf[l];
+      r.m_lag = s_ml[l];
+      r.m_rt = s_mr[l];
+      r.q_shaft = s_q[l];
+    }
+  }
+}
+
+template <int N>
+inline void blades_kernel_dispatch(const ElementArrays& A, int n_el, const double* grid, const BladeKernelInput* in,
+                                   int n_blades, BladeSums* out) {
+  if (in[0].radial_drag)
+    blades_kernel_lanes<N, true>(A, n_el, grid, in, n_blades, out);
+  else
+    blades_kernel_lanes<N, false>(A, n_el, grid, in, n_blades, out);
+}
+
 template <int N>
 inline void blade_kernel_dispatch(const ElementArrays& A, int n_el, const double* grid, const BladeKernelInput& in,
                                   BladeSums& r) {

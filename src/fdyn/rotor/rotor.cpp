@@ -186,6 +186,7 @@ void RotorModel::init(bool build_lookup) {
     lookup_.build(*p_.airfoil);
     simd_level_ = best_simd_level();
     kernel_ = rotor_detail::blade_kernel(simd_level_);
+    blades_kernel_ = rotor_detail::blades_kernel(simd_level_);
   }
 }
 
@@ -200,6 +201,7 @@ RotorModel RotorModel::with_simd_level(rotor_detail::SimdLevel level) const {
   RotorModel m = *this;
   m.simd_level_ = simd_level_available(level) ? level : rotor_detail::SimdLevel::baseline;
   m.kernel_ = rotor_detail::blade_kernel(m.simd_level_);
+  m.blades_kernel_ = rotor_detail::blades_kernel(m.simd_level_);
   return m;
 }
 RotorModel RotorModel::with_sense(int sense) const {
@@ -412,15 +414,33 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
   if (o.load_form == LoadForm::individual_blades) {
     double b0 = 0.0, b1c = 0.0, b1s = 0.0;
     const double ca = std::cos(in.azimuth), sa = std::sin(in.azimuth);
+    BladeTrig trs[kRotorMaxBlades];
     for (int k = 0; k < N; ++k) {
       // psi_k = azimuth + 2 pi k / N by rotation with the precomputed blade spacing.
-      BladeTrig tr;
+      BladeTrig& tr = trs[k];
       tr.cp = ca * blade_cos_[k] - sa * blade_sin_[k];
       tr.sp = sa * blade_cos_[k] + ca * blade_sin_[k];
       sincos_small(x.beta[k], tr.sb, tr.cb);
       if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, *accel);
-      BladeResult br{};
-      blade_loads(in, tr, x.beta[k], x.beta_dot[k], fld, br);
+    }
+    // The blade elements: all blades in one kernel call (one blade per lane) where the SIMD kernel
+    // applies, else blade by blade (blade_loads); the same results either way.
+    BladeResult brs[kRotorMaxBlades];
+    if (kernel_applies(fld)) {
+      rotor_detail::BladeKernelInput kin[kRotorMaxBlades];
+      rotor_detail::BladeSums sums[kRotorMaxBlades];
+      for (int k = 0; k < N; ++k) kin[k] = blade_input(in, trs[k], x.beta[k], x.beta_dot[k], fld);
+      blades_kernel_(el_soa_, n_el_, lookup_.grid_nodes(), kin, N, sums);
+      for (int k = 0; k < N; ++k) static_cast<rotor_detail::BladeSums&>(brs[k]) = sums[k];
+    } else {
+      for (int k = 0; k < N; ++k) {
+        brs[k] = BladeResult{};
+        blade_loads(in, trs[k], x.beta[k], x.beta_dot[k], fld, brs[k]);
+      }
+    }
+    for (int k = 0; k < N; ++k) {
+      const BladeTrig& tr = trs[k];
+      const BladeResult& br = brs[k];
       evals += n_el_;
       double G = 0.0;
       const double bdd = flap_accel(tr, x.beta[k], br, G);

@@ -272,6 +272,11 @@ class RotorModel {
   void init(bool build_lookup = true);
   void blade_loads(const RotorInput& in, const BladeTrig& trig, double beta, double beta_dot,
                    const InflowField& inflow, BladeResult& out) const;
+  //! The blade's element-independent terms (velocity coefficients, pitch, inflow) of blade_loads.
+  rotor_detail::BladeKernelInput blade_input(const RotorInput& in, const BladeTrig& trig, double beta, double beta_dot,
+                                             const InflowField& inflow) const;
+  //! Whether blade_loads runs the SIMD kernel (exact-angle theory, grid lookup, no BEMT).
+  bool kernel_applies(const InflowField& inflow) const;
 
   RotorParams p_;
   BladeInertia inertia_;
@@ -285,6 +290,7 @@ class RotorModel {
   rotor_detail::SectionLookup lookup_;  //!< inlined airfoil lookup (built from p_.airfoil)
   rotor_detail::SimdLevel simd_level_ = rotor_detail::SimdLevel::baseline;
   rotor_detail::BladeKernel kernel_ = &rotor_detail::blade_kernel_baseline;  //!< element kernel of simd_level_
+  rotor_detail::BladesKernel blades_kernel_ = &rotor_detail::blades_kernel_baseline;  //!< all blades, one per lane
 };
 
 //! Solves the Glauert inflow equation (eq. 12) for the induced ratio lambda_i given CT, mu >= 0 and

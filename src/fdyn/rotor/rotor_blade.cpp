@@ -11,8 +11,8 @@
 
 namespace fdyn {
 
-void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double beta, double beta_dot,
-                             const InflowField& f, BladeResult& out) const {
+rotor_detail::BladeKernelInput RotorModel::blade_input(const RotorInput& in, const BladeTrig& tr, double beta,
+                                                       double beta_dot, const InflowField& f) const {
   const double s = p_.sense, e = p_.hinge_offset, W = in.omega, vtip = W * p_.radius;
   const double cp = tr.cp, sp = tr.sp, cb = tr.cb, sb = tr.sb;
   // Blade axes in shaft axes: e_r = (-cp, 0, s sp), e_t = (sp, 0, s cp), n = -sb e_r + cb e_y,
@@ -22,18 +22,39 @@ void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double b
   const double w_er = -w.x() * cp + s * w.z() * sp, w_et = w.x() * sp + s * w.z() * cp, wy = w.y();
   const double V_r = -(V.x() * cp - s * V.z() * sp);  // V . e_r
   const double V_et = V.x() * sp + s * V.z() * cp, V_n = V.y() * cb - V_r * sb, V_b = V_r * cb + V.y() * sb;
+  rotor_detail::BladeKernelInput ki;
   // Element velocities, linear in rho = r - e (derivation in README.md):
-  const double T0 = V_et + s * e * wy + W * e;
-  const double T1 = s * cb * wy - s * sb * w_er + W * cb;
-  const double P0 = V_n - s * e * cb * w_et;
-  const double P1 = -s * w_et + beta_dot;
-  const double R0 = -V_b + s * e * sb * w_et;
-  const double theta_b = in.collective + in.cyclic_cos * cp + in.cyclic_sin * sp - k_delta3_ * beta;
-  const double rho_air = in.density, inv_a = 1.0 / in.speed_of_sound;
+  ki.T0 = V_et + s * e * wy + W * e;
+  ki.T1 = s * cb * wy - s * sb * w_er + W * cb;
+  ki.P0 = V_n - s * e * cb * w_et;
+  ki.P1 = -s * w_et + beta_dot;
+  ki.R0 = -V_b + s * e * sb * w_et;
+  ki.theta_b = in.collective + in.cyclic_cos * cp + in.cyclic_sin * sp - k_delta3_ * beta;
+  ki.cb = cb;
+  ki.sb = sb;
+  ki.e = e;
+  ki.l0 = f.l0;
+  ki.grad = f.lc * cp + f.ls * sp;  // per unit rbar
+  ki.kind = p_.induced_factor * vtip;
+  ki.rho_air = in.density;
+  ki.radial_drag = p_.options.radial_drag;
+  return ki;
+}
+
+bool RotorModel::kernel_applies(const InflowField& f) const {
+  return !f.bemt && !p_.options.small_angle && lookup_.all_exact();
+}
+
+void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double beta, double beta_dot,
+                             const InflowField& f, BladeResult& out) const {
+  const rotor_detail::BladeKernelInput ki = blade_input(in, tr, beta, beta_dot, f);
+  const double vtip = in.omega * p_.radius, e = ki.e;
+  const double cb = ki.cb, sb = ki.sb;
+  const double T0 = ki.T0, T1 = ki.T1, P0 = ki.P0, P1 = ki.P1, R0 = ki.R0, theta_b = ki.theta_b;
+  const double rho_air = ki.rho_air, inv_a = 1.0 / in.speed_of_sound;
   const rotor_detail::SectionLookup& tab = lookup_;
   const bool small = p_.options.small_angle, rdrag = p_.options.radial_drag;
-  const double kind = p_.induced_factor * vtip;
-  const double grad = f.lc * cp + f.ls * sp;  // per unit rbar
+  const double kind = ki.kind, grad = ki.grad;
   const Airfoil& af = *p_.airfoil;
   // BEMT: induced velocity per element first (eq. 17 with local solidity and pitch, Prandtl tip loss
   // iterated, eq. 16); the other models: l0 + gradient terms, inline.
@@ -66,8 +87,6 @@ void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double b
       if (tab.all_exact()) {
         // The SIMD kernel (blade_kernel.hpp) for the exact-angle theory with the grid lookup: the same
         // operations as the two passes below, several elements per vector, summed in element order.
-        const rotor_detail::BladeKernelInput ki{T0, T1, P0, P1, R0, theta_b, cb, sb, e, f.l0, grad, kind, rho_air,
-                                                kRadialDrag};
         kernel_(el_soa_, n_el_, tab.grid_nodes(), ki, r);
         return;
       }
