@@ -429,7 +429,7 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
     if (kernel_applies(fld)) {
       rotor_detail::BladeKernelInput kin[kRotorMaxBlades];
       rotor_detail::BladeSums sums[kRotorMaxBlades];
-      for (int k = 0; k < N; ++k) kin[k] = blade_input(in, trs[k], x.beta[k], x.beta_dot[k], fld);
+      for (int k = 0; k < N; ++k) blade_input(in, trs[k], x.beta[k], x.beta_dot[k], fld, kin[k]);
       blades_kernel_(el_soa_, n_el_, lookup_.grid_nodes(), kin, N, sums);
       for (int k = 0; k < N; ++k) static_cast<rotor_detail::BladeSums&>(brs[k]) = sums[k];
     } else {

@@ -273,8 +273,8 @@ class RotorModel {
   void blade_loads(const RotorInput& in, const BladeTrig& trig, double beta, double beta_dot,
                    const InflowField& inflow, BladeResult& out) const;
   //! The blade's element-independent terms (velocity coefficients, pitch, inflow) of blade_loads.
-  rotor_detail::BladeKernelInput blade_input(const RotorInput& in, const BladeTrig& trig, double beta, double beta_dot,
-                                             const InflowField& inflow) const;
+  void blade_input(const RotorInput& in, const BladeTrig& trig, double beta, double beta_dot, const InflowField& inflow,
+                   rotor_detail::BladeKernelInput& out) const;
   //! Whether blade_loads runs the SIMD kernel (exact-angle theory, grid lookup, no BEMT).
   bool kernel_applies(const InflowField& inflow) const;
 

@@ -11,8 +11,8 @@
 
 namespace fdyn {
 
-rotor_detail::BladeKernelInput RotorModel::blade_input(const RotorInput& in, const BladeTrig& tr, double beta,
-                                                       double beta_dot, const InflowField& f) const {
+void RotorModel::blade_input(const RotorInput& in, const BladeTrig& tr, double beta, double beta_dot,
+                             const InflowField& f, rotor_detail::BladeKernelInput& ki) const {
   const double s = p_.sense, e = p_.hinge_offset, W = in.omega, vtip = W * p_.radius;
   const double cp = tr.cp, sp = tr.sp, cb = tr.cb, sb = tr.sb;
   // Blade axes in shaft axes: e_r = (-cp, 0, s sp), e_t = (sp, 0, s cp), n = -sb e_r + cb e_y,
@@ -22,7 +22,6 @@ rotor_detail::BladeKernelInput RotorModel::blade_input(const RotorInput& in, con
   const double w_er = -w.x() * cp + s * w.z() * sp, w_et = w.x() * sp + s * w.z() * cp, wy = w.y();
   const double V_r = -(V.x() * cp - s * V.z() * sp);  // V . e_r
   const double V_et = V.x() * sp + s * V.z() * cp, V_n = V.y() * cb - V_r * sb, V_b = V_r * cb + V.y() * sb;
-  rotor_detail::BladeKernelInput ki;
   // Element velocities, linear in rho = r - e (derivation in README.md):
   ki.T0 = V_et + s * e * wy + W * e;
   ki.T1 = s * cb * wy - s * sb * w_er + W * cb;
@@ -38,7 +37,6 @@ rotor_detail::BladeKernelInput RotorModel::blade_input(const RotorInput& in, con
   ki.kind = p_.induced_factor * vtip;
   ki.rho_air = in.density;
   ki.radial_drag = p_.options.radial_drag;
-  return ki;
 }
 
 bool RotorModel::kernel_applies(const InflowField& f) const {
@@ -47,7 +45,8 @@ bool RotorModel::kernel_applies(const InflowField& f) const {
 
 void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double beta, double beta_dot,
                              const InflowField& f, BladeResult& out) const {
-  const rotor_detail::BladeKernelInput ki = blade_input(in, tr, beta, beta_dot, f);
+  rotor_detail::BladeKernelInput ki;
+  blade_input(in, tr, beta, beta_dot, f, ki);
   const double vtip = in.omega * p_.radius, e = ki.e;
   const double cb = ki.cb, sb = ki.sb;
   const double T0 = ki.T0, T1 = ki.T1, P0 = ki.P0, P1 = ki.P1, R0 = ki.R0, theta_b = ki.theta_b;
