@@ -38,6 +38,13 @@ for line in open(incl):
     rows.setdefault(name, n)
 def get(pat):
     return max([n for k, n in rows.items() if re.search(pat, k)] or [0])
+def get_sum(pat):  # functions that do not call each other; each once (its largest file:function row)
+    best = {}
+    for k, n in rows.items():
+        if re.search(pat, k):
+            fn = k.split(':', 1)[-1]
+            best[fn] = max(best.get(fn, 0), n)
+    return sum(best.values())
 s = json.load(open(summ))
 sim = s['simulated_time_s']; nd = s['derivative_evaluations']
 # The rotors: RotorModel::evaluate plus the hub acceleration response (a call of its own, or filled
@@ -48,11 +55,14 @@ accel_own = get(r'RotorModel::acceleration_response\(fdyn::RotorState const&, fd
 parts = [('whole process', total),
          ('run loop (simulate)', get(r'fdyn::simulate\(')),
          ('  rotors (evaluation and acceleration response)', rotor_eval + (0 if accel_nested else accel_own)),
-         ('    blade elements (blade_loads)', get(r'RotorModel::blade_loads')),
+         # The element kernels: one blade per call (blade_loads) or all blades, one per lane.
+         ('    blade elements (element kernels)', get_sum(r'fdyn::rotor_detail::blades?_kernel_(avx2|baseline)\(')),
+         ('    per-blade kernel inputs (blade_input)', get(r'fdyn::RotorModel::blade_input\(')),
          ('    hub acceleration response', accel_nested or accel_own),
          ('  rotor/body acceleration coupling solve', get(r'fdyn::lu_solve<6>|PartialPivLU<Eigen::Matrix<double, 6, 6, 0, 6, 6> >::compute')),
-         # (hub_coupling, or the dense Eigen 6x6 products before it)
-         ('  rotor/body coupling matrices (6x6 products)', get(r'fdyn::hub_coupling\(|call_assignment<Eigen::Matrix<double, 6, 6, 0, 6, 6>, Eigen::Product<Eigen::Matrix<double, 6, 6, 0, 6, 6>, Eigen::Matrix<double, 6, 6, 0, 6, 6>, 0>')),
+         # (the sums of the rotors' rank-one terms, hub_coupling_add; before them the 6x6 products
+         # of hub_coupling, or Eigen's dense ones)
+         ('  rotor/body coupling matrices', get(r'fdyn::hub_coupling_add\(|fdyn::hub_coupling\(Eigen::Matrix<double, 3, 3, 0, 3, 3> const&, Eigen::Matrix<double, 3, 3, 0, 3, 3> const&, Eigen::Matrix<double, 6, 6|call_assignment<Eigen::Matrix<double, 6, 6, 0, 6, 6>, Eigen::Product<Eigen::Matrix<double, 6, 6, 0, 6, 6>, Eigen::Matrix<double, 6, 6, 0, 6, 6>, 0>')),
          ('  wing and tail strips (surface_loads)', get(r'fdyn::surface_loads\(')),
          ('  fuselage', get(r'fdyn::fuselage_loads\(')),
          ('  rigid-body derivatives', get(r'fdyn::rigid_body_(derivatives|kinematics)\(')),
@@ -79,6 +89,6 @@ for name, n in parts:
 elements = nd * 2 * 3 * 10   # 2 rotors x 3 blades x 10 Gauss points per derivative
 print()
 print(f"element evaluations in the derivatives: {elements/1e6:.2f} M = {elements/sim:.0f} per simulated second")
-print(f"instructions per element (blade_loads incl. per-blade set-up, output evaluations counted as extra): {get(r'RotorModel::blade_loads')/elements:.0f}")
+print(f"instructions per element (element kernels, output evaluations counted as extra): {parts[3][1]/elements:.0f}")
 print(f"instructions per simulated second: {total/sim/1e6:.1f} M; outside the rotors: {100*(1-parts[2][1]/total):.0f} %")
 EOF
