@@ -133,66 +133,74 @@ TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
   EXPECT_EQ(compared_avx2, 3000);
 }
 
-// Several blades in one call, one per lane (rotor/blade_kernel.hpp BladesKernel): 1..8 random
-// blades of 2..64 elements sharing the rotor's terms (hinge offset, mean inflow, induced factor,
-// density, radial drag), each blade's sums equal with == to the scalar reference, at both levels;
-// part of the blades in reverse flow, with angles that need wrapping, a huge angle or U = 0.
-TEST(RotorKernels, BladesInLanesAreBitIdenticalToTheScalarLoop) {
-  const AirfoilPtr af = load_airfoil(kData + "airfoils/naca23012.yaml");
-  rotor_detail::SectionLookup lk;
-  lk.build(*af);
-  ASSERT_TRUE(lk.all_exact());
-  const bool have_avx2 = rotor_detail::simd_level_available(SimdLevel::avx2);
-  if (have_avx2) {
-    EXPECT_NE(rotor_detail::blades_kernel(SimdLevel::avx2), &rotor_detail::blades_kernel_baseline);
-  }
-  EXPECT_EQ(rotor_detail::blades_kernel(SimdLevel::baseline), &rotor_detail::blades_kernel_baseline);
+// The blade pass of an individual-blade evaluation (all blades in one call, one per lane) against
+// the blades one at a time (blade_loads, the scalar flap equation, hub-load sums and acceleration
+// response): == for 1 to 8 blades, both senses of rotation, both levels, random states and hub
+// motion, with and without the acceleration response.
+TEST(RotorKernels, BladePassIsBitIdenticalToBladeByBlade) {
+  const RotorModel shipped = RotorModel::load(kData + "rotors/paper000_rotor.yaml");
   std::mt19937_64 g(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int compared = 0;
-  for (int trial = 0; trial < 1000; ++trial) {
-    const int n = 2 + trial % 63;
-    const int blades = 1 + trial % 8;
-    const ElementArrays A =
-        blade_arrays(n, [&](int) { return 0.02 * (1.0 + 0.3 * u(g)); }, [&](int) { return 0.3 * u(g); });
-    BladeKernelInput in[8];
-    const double l0 = 0.05 * u(g);
-    for (int b = 0; b < blades; ++b) {
-      BladeKernelInput& bi = in[b];
-      bi = BladeKernelInput{};
-      bi.T0 = 30.0 * u(g);
-      bi.T1 = (trial + b) % 4 == 0 ? -80.0 * std::abs(u(g)) : 80.0 * u(g);
-      bi.P0 = 20.0 * u(g);
-      bi.P1 = 5.0 * u(g);
-      bi.R0 = 10.0 * u(g);
-      bi.theta_b = (trial + b) % 9 == 0 ? 7.0 * u(g) : (trial + b) % 23 == 0 ? 1e9 * u(g) : 0.4 * u(g);
-      bi.cb = std::cos(0.2 * u(g));
-      bi.sb = std::sin(0.2 * u(g));
-      bi.e = 0.1;
-      bi.l0 = l0;
-      bi.grad = 0.02 * u(g);
-      bi.kind = 200.0;
-      bi.rho_air = 1.1;
-      bi.radial_drag = trial % 2 == 0;
-      if ((trial + b) % 11 == 0) {  // U = 0 at some elements: skipped
-        bi.T0 = bi.T1 = bi.P1 = 0.0;
-        bi.grad = 0.0;
-        bi.P0 = -(bi.l0 + bi.grad * A.rbar[1]) * bi.kind * bi.cb;
+  for (int blades = 1; blades <= kRotorMaxBlades; ++blades)
+    for (int sense : {1, -1}) {
+      RotorParams p = shipped.params();
+      p.n_blades = blades;
+      p.sense = sense;
+      p.options.load_form = LoadForm::individual_blades;
+      const RotorModel m(p);
+      for (SimdLevel level : {SimdLevel::baseline, SimdLevel::avx2}) {
+        const RotorModel lanes = m.with_simd_level(level), one = lanes.with_blade_pass(false);
+        for (int trial = 0; trial < 20; ++trial) {
+          RotorInput in;
+          in.omega = m.params().omega_nominal * (1.0 + 0.1 * u(g));
+          in.azimuth = 3.0 * u(g);
+          in.collective = deg2rad(8.0 + 6.0 * u(g));
+          in.cyclic_cos = deg2rad(2.0 * u(g));
+          in.cyclic_sin = deg2rad(3.0 * u(g));
+          in.v_air_s = Vec3(60.0 * u(g), 10.0 * u(g), 20.0 * u(g));
+          in.omega_s = Vec3(0.3 * u(g), 0.3 * u(g), 0.3 * u(g));
+          in.omega_dot_s = Vec3(u(g), u(g), u(g));
+          in.specific_force_s = Vec3(2.0 * u(g), 9.8 + 3.0 * u(g), 2.0 * u(g));
+          RotorState x = m.initial_state(in);
+          for (int k = 0; k < blades; ++k) {
+            x.beta[k] = 0.1 * u(g);
+            x.beta_dot[k] = u(g);
+          }
+          x.inflow[0] = 0.05 + 0.03 * u(g);
+          for (bool with_accel : {false, true}) {
+            RotorState d0, d1;
+            RotorLoads l0, l1;
+            RotorAccelerationResponse a0, a1;
+            lanes.evaluate(x, in, d0, l0, with_accel ? &a0 : nullptr);
+            one.evaluate(x, in, d1, l1, with_accel ? &a1 : nullptr);
+            for (int k = 0; k < blades; ++k) {
+              ASSERT_EQ(d0.beta[k], d1.beta[k]);
+              ASSERT_EQ(d0.beta_dot[k], d1.beta_dot[k]) << blades << " blades, blade " << k;
+            }
+            ASSERT_EQ(d0.inflow[0], d1.inflow[0]);
+            for (int j = 0; j < 3; ++j) {
+              ASSERT_EQ(l0.force_s[j], l1.force_s[j]) << blades << " blades, force " << j;
+              ASSERT_EQ(l0.moment_s[j], l1.moment_s[j]) << blades << " blades, moment " << j;
+            }
+            ASSERT_EQ(l0.torque, l1.torque);
+            ASSERT_EQ(l0.ct, l1.ct);
+            ASSERT_EQ(l0.pitch_moment, l1.pitch_moment);
+            ASSERT_EQ(l0.roll_moment, l1.roll_moment);
+            ASSERT_EQ(l0.element_evaluations, l1.element_evaluations);
+            if (with_accel) {
+              ASSERT_EQ(a0.rank, blades);
+              ASSERT_EQ(a1.rank, blades);
+              ASSERT_TRUE(a0.u.leftCols(blades) == a1.u.leftCols(blades));
+              ASSERT_TRUE(a0.g.leftCols(blades) == a1.g.leftCols(blades));
+              ASSERT_TRUE(a0.flap.topRows(blades) == a1.flap.topRows(blades));
+            }
+            ++compared;
+          }
+        }
       }
     }
-    BladeSums base[8], wide[8];
-    rotor_detail::blades_kernel_baseline(A, n, lk.grid_nodes(), in, blades, base);
-    if (have_avx2) rotor_detail::blades_kernel(SimdLevel::avx2)(A, n, lk.grid_nodes(), in, blades, wide);
-    for (int b = 0; b < blades; ++b) {
-      const BladeSums ref = scalar_reference(A, n, lk, *af, in[b]);
-      expect_same(base[b], ref, "baseline, blades in lanes");
-      if (have_avx2) expect_same(wide[b], ref, "avx2, blades in lanes");
-      ++compared;
-    }
-    if (::testing::Test::HasFailure()) break;
-  }
-  EXPECT_EQ(compared, 4500);
-  if (!have_avx2) GTEST_SKIP() << "no AVX2 on this CPU: the baseline kernel was checked alone";
+  EXPECT_EQ(compared, 8 * 2 * 2 * 20 * 2);
 }
 
 // A huge blade angle (beyond kWrapLimit: reduced by one remainder) gives the scalar reference's

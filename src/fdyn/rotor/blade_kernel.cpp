@@ -11,17 +11,17 @@ void blade_kernel_baseline(const ElementArrays& el, int n_el, const double* grid
   blade_kernel_dispatch<2>(el, n_el, grid, in, out);
 }
 
-void blades_kernel_baseline(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
-                            int n_blades, BladeSums* out) {
-  blades_kernel_dispatch<2>(el, n_el, grid, in, n_blades, out);
+void blade_pass_baseline(const ElementArrays& el, int n_el, const double* grid, const BladePassRotor& rotor,
+                         const BladePassBlades& blades, int n_blades, BladePassOut& out) {
+  blade_pass_dispatch<2>(el, n_el, grid, rotor, blades, n_blades, out);
 }
 
-BladesKernel blades_kernel(SimdLevel level) {
+BladePass blade_pass(SimdLevel level) {
 #if defined(FDYN_HAVE_AVX2_KERNELS)
-  if (level == SimdLevel::avx2 && simd_level_available(level)) return &blades_kernel_avx2;
+  if (level == SimdLevel::avx2 && simd_level_available(level)) return &blade_pass_avx2;
 #endif
   (void)level;
-  return &blades_kernel_baseline;
+  return &blade_pass_baseline;
 }
 
 BladeKernel blade_kernel(SimdLevel level) {

@@ -1,8 +1,8 @@
 #pragma once
 //! The blade-element kernel of the rotor (RotorModel::blade_loads, exact-angle theory with the
 //! airfoil's 0.25-deg grid): the elements of one blade, several per SIMD vector, and the seven blade
-//! sums in element order; or the blades of a rotor, one per lane (an individual-blade rotor
-//! evaluation: no sums across lanes). Compiled twice: two lanes with the baseline instruction set
+//! sums in element order; or the blade pass of an individual-blade rotor evaluation, one blade per
+//! lane (no sums across lanes). Compiled twice: two lanes with the baseline instruction set
 //! (blade_kernel.cpp) and four lanes with AVX2 (blade_kernel_avx2.cpp, its own compiler flag), the
 //! wider one chosen at run time when the CPU has it. Both repeat the scalar operations in the
 //! scalar order and sum in element order, so they are bit-identical (unit test). Plain data only
@@ -66,21 +66,51 @@ void blade_kernel_baseline(const ElementArrays& el, int n_el, const double* grid
 void blade_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput& in,
                        BladeSums& out);
 
-//! Several blades at once, one blade per lane (in[b], out[b] for b < n_blades): element by element,
-//! each lane summing in element order. Per blade these are the operations of BladeKernel in the
-//! same order, so the same results; the element constants are shared by the lanes and nothing is
-//! padded or reduced across lanes.
-using BladesKernel = void (*)(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
-                              int n_blades, BladeSums* out);
-void blades_kernel_baseline(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
-                            int n_blades, BladeSums* out);
-void blades_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
-                        int n_blades, BladeSums* out);
+//! The blade pass of an individual-blade rotor evaluation, one blade per lane: the blades' kernel
+//! inputs (RotorModel::blade_input), the elements (as BladesKernel), the flap acceleration and the
+//! blade's terms of the hub loads (RotorModel::evaluate) and, when asked, its acceleration response
+//! (RotorModel::accel_blade); per lane the operations of those scalar forms in their order.
+inline constexpr int kPassBlades = 8;  //!< blades per pass (arrays padded to it)
+//! The rotor's terms, the same for every blade (names as in the scalar forms).
+struct BladePassRotor {
+  // Kernel inputs: sense s, hinge offset e; -w_x, s w_z, w_x, w_y of the shaft rate; V_x, V_y and
+  // s V_z of the hub velocity; (s e) w_y, W e, s e, -s; the controls and the inflow field.
+  double s, e, neg_wx, s_wz, wx, wy, Vx, Vy, s_Vz, se_wy, W_e, s_e, neg_s, W;
+  double collective, cyclic_cos, cyclic_sin, k_delta3, l0, lc, ls, kind, rho_air;
+  bool radial_drag;
+  // Flap equation: -wd_sx, wd_z, -w2_sx, w2_z of the shaft-motion forcing, the hub specific force
+  // (f_x, s f_z, f_y), flap spring and its reference angle, S_beta, I_beta_a, I_beta, the
+  // centrifugal terms cf_s, cf_i; hub loads: int m r dr, cr_m, cr_s, -e.
+  double neg_wd_sx, wd_z, neg_w2_sx, w2_z, fx, s_fz, fy, flap_spring, precone, s_beta, i_beta_a, i_beta, cf_s, cf_i;
+  double sa_axis, cr_m, cr_s, neg_e;
+  // Acceleration response (accel): -I_beta_a/I_beta, -S_beta/I_beta, c1, -c2.
+  bool accel;
+  double neg_ka, neg_ks, c1, neg_c2;
+};
+//! Each blade's azimuth and flap cosines and sines, flap angle and rate.
+struct BladePassBlades {
+  double cp[kPassBlades], sp[kPassBlades], cb[kPassBlades], sb[kPassBlades], beta[kPassBlades], beta_dot[kPassBlades];
+};
+//! Per blade: the flap acceleration, its terms of the hub force and moment (shaft axes), of the
+//! aerodynamic thrust, of the two hub moment sums m_c, m_s and of the torque; the acceleration
+//! response's flap row and rank-one factors u, g.
+struct BladePassOut {
+  double beta_ddot[kPassBlades];
+  double force[3][kPassBlades], moment[3][kPassBlades];
+  double thrust_aero[kPassBlades], m_c[kPassBlades], m_s[kPassBlades], torque[kPassBlades];
+  double flap[6][kPassBlades], u[6][kPassBlades], g[6][kPassBlades];
+};
+using BladePass = void (*)(const ElementArrays& el, int n_el, const double* grid, const BladePassRotor& rotor,
+                           const BladePassBlades& blades, int n_blades, BladePassOut& out);
+void blade_pass_baseline(const ElementArrays& el, int n_el, const double* grid, const BladePassRotor& rotor,
+                         const BladePassBlades& blades, int n_blades, BladePassOut& out);
+void blade_pass_avx2(const ElementArrays& el, int n_el, const double* grid, const BladePassRotor& rotor,
+                     const BladePassBlades& blades, int n_blades, BladePassOut& out);
 
 using fdyn::SimdLevel;
 using fdyn::simd_level_available;
 //! The kernels of `level` (the baseline when the CPU lacks it).
 BladeKernel blade_kernel(SimdLevel level);
-BladesKernel blades_kernel(SimdLevel level);
+BladePass blade_pass(SimdLevel level);
 
 }  // namespace fdyn::rotor_detail

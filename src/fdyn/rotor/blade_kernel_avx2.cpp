@@ -11,9 +11,9 @@ void blade_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, co
   blade_kernel_dispatch<4>(el, n_el, grid, in, out);
 }
 
-void blades_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, const BladeKernelInput* in,
-                        int n_blades, BladeSums* out) {
-  blades_kernel_dispatch<4>(el, n_el, grid, in, n_blades, out);
+void blade_pass_avx2(const ElementArrays& el, int n_el, const double* grid, const BladePassRotor& rotor,
+                     const BladePassBlades& blades, int n_blades, BladePassOut& out) {
+  blade_pass_dispatch<4>(el, n_el, grid, rotor, blades, n_blades, out);
 }
 
 }  // namespace fdyn::rotor_detail

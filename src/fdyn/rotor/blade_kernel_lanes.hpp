@@ -87,74 +87,138 @@ inline void blade_kernel_lanes(const ElementArrays& A, int n_el, const double* g
   }
 }
 
-//! Blades in lanes: lane l holds blade b0 + l (lanes past the last blade repeat it and are not
-//! stored). The operations of blade_kernel_lanes on each lane, element by element in element order.
+//! One blade per lane: the kernel inputs of blade_kernel_lanes that differ between blades.
+template <int N>
+struct LaneBlades {
+  typename simd_lanes::V<N>::d T0, T1, P0, P1, R0, theta_b, cb, sb, grad;
+};
+//! The seven blade sums of each lane.
+template <int N>
+struct LaneSums {
+  typename simd_lanes::V<N>::d fn, ft, fb, m_flap, m_lag, m_rt, q_shaft;
+};
+
+//! The elements of N blades, one per lane, element by element (the element constants shared by the
+//! lanes), each lane summing in element order: per lane the operations of blade_kernel_lanes.
 template <int N, bool kRadialDrag>
-inline void blades_kernel_lanes(const ElementArrays& A, int n_el, const double* grid, const BladeKernelInput* in,
-                                int n_blades, BladeSums* out) {
+inline LaneSums<N> lane_element_sums(const ElementArrays& A, int n_el, const double* grid, const LaneBlades<N>& b,
+                                     double e, double l0, double kind, double rho_air) {
   namespace sl = simd_lanes;
   using vd = typename sl::V<N>::d;
   using vm = typename sl::V<N>::m;
   const vd zero = sl::splat<N>(0.0);
-  const double e = in[0].e, l0 = in[0].l0, kind = in[0].kind, rho_air = in[0].rho_air;  // the rotor's
+  LaneSums<N> r{zero, zero, zero, zero, zero, zero, zero};
+  for (int k = 0; k < n_el; ++k) {
+    const double rho = A.rho[k], rbar = A.rbar[k], hcw = A.half_c_w[k];
+    const vd vi = (l0 + b.grad * rbar) * kind;
+    const vd UT = b.T0 + b.T1 * rho;
+    const vd UP = b.P0 + b.P1 * rho + vi * b.cb;
+    const vd U2 = UT * UT + UP * UP;
+    const vm skip = U2 < 1e-12;  // U = 0: element skipped
+    const vd U = sl::select<N>(skip, zero, sl::sqrt<N>(U2));
+    const vd al = b.theta_b + A.twist[k] - sl::atan2_fast<N>(UP, UT);
+    vd cl, cd;
+    grid_lookup<N>(grid, al, cl, cd);
+    const double rho_hcw = rho_air * hcw;
+    const vd q = rho_hcw * U;  // times U: 0.5 rho c U^2 dr / U
+    const vd fn = sl::select<N>(skip, zero, q * (cl * UT - cd * UP));
+    const vd ft = sl::select<N>(skip, zero, -q * (cd * UT + cl * UP));
+    r.fn = r.fn + fn;
+    r.ft = r.ft + ft;
+    if constexpr (kRadialDrag) r.fb = r.fb + sl::select<N>(skip, zero, rho_hcw * cd * U * (b.R0 - vi * b.sb));
+    r.m_flap = r.m_flap + rho * fn;
+    r.m_lag = r.m_lag + rho * ft;
+    r.m_rt = r.m_rt + A.r[k] * fn;
+    r.q_shaft = r.q_shaft - (e + rho * b.cb) * ft;
+  }
+  return r;
+}
+
+//! The blade pass (blade_kernel.hpp BladePass), lanes of N blades. Each line repeats the scalar
+//! expression of RotorModel::blade_input, evaluate (flap equation, hub-load terms) or accel_blade
+//! with the rotor's terms precomputed as there.
+template <int N, bool kRadialDrag, bool kAccel>
+inline void blade_pass_lanes(const ElementArrays& A, int n_el, const double* grid, const BladePassRotor& R,
+                             const BladePassBlades& B, int n_blades, BladePassOut& out) {
+  namespace sl = simd_lanes;
+  using vd = typename sl::V<N>::d;
+  static_assert(kPassBlades % N == 0);
   for (int b0 = 0; b0 < n_blades; b0 += N) {
-    vd T0, T1, P0, P1, R0, theta_b, cb, sb, grad;
-    for (int l = 0; l < N; ++l) {
-      const BladeKernelInput& bi = in[b0 + l < n_blades ? b0 + l : n_blades - 1];
-      T0[l] = bi.T0;
-      T1[l] = bi.T1;
-      P0[l] = bi.P0;
-      P1[l] = bi.P1;
-      R0[l] = bi.R0;
-      theta_b[l] = bi.theta_b;
-      cb[l] = bi.cb;
-      sb[l] = bi.sb;
-      grad[l] = bi.grad;
-    }
-    vd s_fn = zero, s_ft = zero, s_fb = zero, s_mf = zero, s_ml = zero, s_mr = zero, s_q = zero;
-    for (int k = 0; k < n_el; ++k) {
-      const double rho = A.rho[k], rbar = A.rbar[k], hcw = A.half_c_w[k];
-      const vd vi = (l0 + grad * rbar) * kind;
-      const vd UT = T0 + T1 * rho;
-      const vd UP = P0 + P1 * rho + vi * cb;
-      const vd U2 = UT * UT + UP * UP;
-      const vm skip = U2 < 1e-12;  // U = 0: element skipped
-      const vd U = sl::select<N>(skip, zero, sl::sqrt<N>(U2));
-      const vd al = theta_b + A.twist[k] - sl::atan2_fast<N>(UP, UT);
-      vd cl, cd;
-      grid_lookup<N>(grid, al, cl, cd);
-      const double rho_hcw = rho_air * hcw;
-      const vd q = rho_hcw * U;  // times U: 0.5 rho c U^2 dr / U
-      const vd fn = sl::select<N>(skip, zero, q * (cl * UT - cd * UP));
-      const vd ft = sl::select<N>(skip, zero, -q * (cd * UT + cl * UP));
-      s_fn = s_fn + fn;
-      s_ft = s_ft + ft;
-      if constexpr (kRadialDrag) s_fb = s_fb + sl::select<N>(skip, zero, rho_hcw * cd * U * (R0 - vi * sb));
-      s_mf = s_mf + rho * fn;
-      s_ml = s_ml + rho * ft;
-      s_mr = s_mr + A.r[k] * fn;
-      s_q = s_q - (e + rho * cb) * ft;
-    }
-    for (int l = 0; l < N && b0 + l < n_blades; ++l) {
-      BladeSums& r = out[b0 + l];
-      r.ft = s_ft[l];
-      r.fn = s_fn[l];
-      r.fb = s_fb[l];
-      r.m_flap = s_mf[l];
-      r.m_lag = s_ml[l];
-      r.m_rt = s_mr[l];
-      r.q_shaft = s_q[l];
+    const vd cp = sl::load<N>(B.cp + b0), sp = sl::load<N>(B.sp + b0), cb = sl::load<N>(B.cb + b0),
+             sb = sl::load<N>(B.sb + b0), beta = sl::load<N>(B.beta + b0), beta_dot = sl::load<N>(B.beta_dot + b0);
+    // Kernel inputs (RotorModel::blade_input).
+    const vd w_er = R.neg_wx * cp + R.s_wz * sp, w_et = R.wx * sp + R.s_wz * cp;
+    const vd V_r = -(R.Vx * cp - R.s_Vz * sp);
+    const vd V_et = R.Vx * sp + R.s_Vz * cp, V_n = R.Vy * cb - V_r * sb, V_b = V_r * cb + R.Vy * sb;
+    LaneBlades<N> lb;
+    lb.T0 = V_et + R.se_wy + R.W_e;
+    lb.T1 = R.s * cb * R.wy - R.s * sb * w_er + R.W * cb;
+    lb.P0 = V_n - R.s_e * cb * w_et;
+    lb.P1 = R.neg_s * w_et + beta_dot;
+    lb.R0 = -V_b + R.s_e * sb * w_et;
+    lb.theta_b = R.collective + R.cyclic_cos * cp + R.cyclic_sin * sp - R.k_delta3 * beta;
+    lb.cb = cb;
+    lb.sb = sb;
+    lb.grad = R.lc * cp + R.ls * sp;
+    const LaneSums<N> br = lane_element_sums<N, kRadialDrag>(A, n_el, grid, lb, R.e, R.l0, R.kind, R.rho_air);
+    // Flap acceleration (evaluate's flap_accel).
+    const vd G = R.neg_wd_sx * sp - R.wd_z * cp + (R.neg_w2_sx * cp + R.w2_z * sp);
+    const vd f_n = (R.fx * cp - R.s_fz * sp) * sb + R.fy * cb;
+    const vd bdd = (br.m_flap - R.flap_spring * (beta - R.precone) - R.s_beta * f_n - R.i_beta_a * G -
+                    sb * (R.cf_s + R.cf_i * cb)) / R.i_beta;
+    sl::store<N>(out.beta_ddot + b0, bdd);
+    // The blade's hub-load terms (evaluate's add_blade, weight 1).
+    const vd f_nn = br.fn - (R.s_beta * bdd + R.sa_axis * G);
+    const vd a_r = -f_nn * sb + br.fb * cb + (R.cr_m + R.cr_s * cb);
+    const vd a_y = f_nn * cb + br.fb * sb;
+    const vd ks = R.flap_spring * (beta - R.precone);
+    sl::store<N>(out.force[0] + b0, br.ft * sp - a_r * cp);
+    sl::store<N>(out.force[1] + b0, a_y);
+    sl::store<N>(out.force[2] + b0, R.s * (br.ft * cp + a_r * sp));
+    sl::store<N>(out.moment[0] + b0, R.s * ((br.m_lag * sb * cp - ks * sp) - R.e * a_y * sp));
+    sl::store<N>(out.moment[1] + b0, R.s * (R.e * br.ft + br.m_lag * cb));
+    sl::store<N>(out.moment[2] + b0, R.neg_e * a_y * cp - br.m_lag * sb * sp - ks * cp);
+    sl::store<N>(out.thrust_aero + b0, br.fn * cb + br.fb * sb);
+    sl::store<N>(out.m_c + b0, br.m_rt * cp);
+    sl::store<N>(out.m_s + b0, br.m_rt * sp);
+    sl::store<N>(out.torque + b0, br.q_shaft);
+    if constexpr (kAccel) {  // accel_blade
+      const vd zero = sl::splat<N>(0.0);
+      const vd q0 = R.neg_s * sp, q2 = -cp;
+      const vd n0 = sb * cp, n1 = cb, n2 = R.neg_s * sb * sp;
+      sl::store<N>(out.flap[0] + b0, R.neg_ka * q0);
+      sl::store<N>(out.flap[1] + b0, zero);
+      sl::store<N>(out.flap[2] + b0, R.neg_ka * q2);
+      sl::store<N>(out.flap[3] + b0, R.neg_ks * n0);
+      sl::store<N>(out.flap[4] + b0, R.neg_ks * n1);
+      sl::store<N>(out.flap[5] + b0, R.neg_ks * n2);
+      sl::store<N>(out.g[0] + b0, R.c1 * q0);
+      sl::store<N>(out.g[1] + b0, zero);
+      sl::store<N>(out.g[2] + b0, R.c1 * q2);
+      sl::store<N>(out.g[3] + b0, R.neg_c2 * n0);
+      sl::store<N>(out.g[4] + b0, R.neg_c2 * n1);
+      sl::store<N>(out.g[5] + b0, R.neg_c2 * n2);
+      const vd ecb = R.e * cb;
+      sl::store<N>(out.u[0] + b0, -n0);
+      sl::store<N>(out.u[1] + b0, -n1);
+      sl::store<N>(out.u[2] + b0, -n2);
+      sl::store<N>(out.u[3] + b0, -ecb * q0);
+      sl::store<N>(out.u[4] + b0, zero);
+      sl::store<N>(out.u[5] + b0, -ecb * q2);
     }
   }
 }
 
 template <int N>
-inline void blades_kernel_dispatch(const ElementArrays& A, int n_el, const double* grid, const BladeKernelInput* in,
-                                   int n_blades, BladeSums* out) {
-  if (in[0].radial_drag)
-    blades_kernel_lanes<N, true>(A, n_el, grid, in, n_blades, out);
-  else
-    blades_kernel_lanes<N, false>(A, n_el, grid, in, n_blades, out);
+inline void blade_pass_dispatch(const ElementArrays& A, int n_el, const double* grid, const BladePassRotor& R,
+                                const BladePassBlades& B, int n_blades, BladePassOut& out) {
+  if (R.radial_drag) {
+    if (R.accel) blade_pass_lanes<N, true, true>(A, n_el, grid, R, B, n_blades, out);
+    else blade_pass_lanes<N, true, false>(A, n_el, grid, R, B, n_blades, out);
+  } else {
+    if (R.accel) blade_pass_lanes<N, false, true>(A, n_el, grid, R, B, n_blades, out);
+    else blade_pass_lanes<N, false, false>(A, n_el, grid, R, B, n_blades, out);
+  }
 }
 
 template <int N>

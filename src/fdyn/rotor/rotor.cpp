@@ -186,7 +186,7 @@ void RotorModel::init(bool build_lookup) {
     lookup_.build(*p_.airfoil);
     simd_level_ = best_simd_level();
     kernel_ = rotor_detail::blade_kernel(simd_level_);
-    blades_kernel_ = rotor_detail::blades_kernel(simd_level_);
+    blade_pass_ = rotor_detail::blade_pass(simd_level_);
   }
 }
 
@@ -201,7 +201,12 @@ RotorModel RotorModel::with_simd_level(rotor_detail::SimdLevel level) const {
   RotorModel m = *this;
   m.simd_level_ = simd_level_available(level) ? level : rotor_detail::SimdLevel::baseline;
   m.kernel_ = rotor_detail::blade_kernel(m.simd_level_);
-  m.blades_kernel_ = rotor_detail::blades_kernel(m.simd_level_);
+  if (m.blade_pass_) m.blade_pass_ = rotor_detail::blade_pass(m.simd_level_);
+  return m;
+}
+RotorModel RotorModel::with_blade_pass(bool on) const {
+  RotorModel m = *this;
+  m.blade_pass_ = on ? rotor_detail::blade_pass(m.simd_level_) : nullptr;
   return m;
 }
 RotorModel RotorModel::with_sense(int sense) const {
@@ -421,35 +426,109 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       tr.cp = ca * blade_cos_[k] - sa * blade_sin_[k];
       tr.sp = sa * blade_cos_[k] + ca * blade_sin_[k];
       sincos_small(x.beta[k], tr.sb, tr.cb);
-      if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, *accel);
     }
-    // The blade elements: all blades in one kernel call (one blade per lane) where the SIMD kernel
-    // applies, else blade by blade (blade_loads); the same results either way.
-    BladeResult brs[kRotorMaxBlades];
-    if (kernel_applies(fld)) {
-      rotor_detail::BladeKernelInput kin[kRotorMaxBlades];
-      rotor_detail::BladeSums sums[kRotorMaxBlades];
-      for (int k = 0; k < N; ++k) blade_input(in, trs[k], x.beta[k], x.beta_dot[k], fld, kin[k]);
-      blades_kernel_(el_soa_, n_el_, lookup_.grid_nodes(), kin, N, sums);
-      for (int k = 0; k < N; ++k) static_cast<rotor_detail::BladeSums&>(brs[k]) = sums[k];
+    if (blade_pass_ && kernel_applies(fld)) {
+      // All blades in one pass, one per lane (blade_kernel.hpp): the operations of blade_input, the
+      // element kernel, flap_accel, add_blade and accel_blade below, blade by blade the same results.
+      static_assert(kRotorMaxBlades <= rotor_detail::kPassBlades);
+      rotor_detail::BladePassRotor pr;
+      pr.s = s;
+      pr.e = e;
+      pr.neg_wx = -w.x();
+      pr.s_wz = s * w.z();
+      pr.wx = w.x();
+      pr.wy = w.y();
+      pr.Vx = V.x();
+      pr.Vy = V.y();
+      pr.s_Vz = s * V.z();
+      pr.se_wy = s * e * w.y();
+      pr.W_e = W * e;
+      pr.s_e = s * e;
+      pr.neg_s = -s;
+      pr.W = W;
+      pr.collective = in.collective;
+      pr.cyclic_cos = in.cyclic_cos;
+      pr.cyclic_sin = in.cyclic_sin;
+      pr.k_delta3 = k_delta3_;
+      pr.l0 = fld.l0;
+      pr.lc = fld.lc;
+      pr.ls = fld.ls;
+      pr.kind = p_.induced_factor * vtip;
+      pr.rho_air = in.density;
+      pr.radial_drag = o.radial_drag;
+      pr.neg_wd_sx = -wd_sx;
+      pr.wd_z = wd_z;
+      pr.neg_w2_sx = -w2_sx;
+      pr.w2_z = w2_z;
+      pr.fx = fsp.x();
+      pr.s_fz = s * fsp.z();
+      pr.fy = fsp.y();
+      pr.flap_spring = p_.flap_spring;
+      pr.precone = p_.precone;
+      pr.s_beta = I.s_beta;
+      pr.i_beta_a = I.i_beta_a;
+      pr.i_beta = I.i_beta;
+      pr.cf_s = cf_s;
+      pr.cf_i = cf_i;
+      pr.sa_axis = sa_axis;
+      pr.cr_m = cr_m;
+      pr.cr_s = cr_s;
+      pr.neg_e = -e;
+      pr.accel = accel_blades;
+      const double ka = I.i_beta_a / I.i_beta, ks = I.s_beta / I.i_beta;  // as accel_blade
+      pr.neg_ka = -ka;
+      pr.neg_ks = -ks;
+      pr.c1 = (I.s_beta + e * I.mass) - I.s_beta * ka;
+      pr.neg_c2 = -(I.s_beta * ks);
+      rotor_detail::BladePassBlades bl{};
+      for (int k = 0; k < N; ++k) {
+        bl.cp[k] = trs[k].cp;
+        bl.sp[k] = trs[k].sp;
+        bl.cb[k] = trs[k].cb;
+        bl.sb[k] = trs[k].sb;
+        bl.beta[k] = x.beta[k];
+        bl.beta_dot[k] = x.beta_dot[k];
+      }
+      rotor_detail::BladePassOut po;
+      blade_pass_(el_soa_, n_el_, lookup_.grid_nodes(), pr, bl, N, po);
+      for (int k = 0; k < N; ++k) {  // the sums in blade order, as add_blade
+        evals += n_el_;
+        xdot.beta[k] = x.beta_dot[k];
+        xdot.beta_dot[k] = po.beta_ddot[k];
+        for (int j = 0; j < 3; ++j) {
+          F[j] += po.force[j][k];
+          M[j] += po.moment[j][k];
+        }
+        thrust_aero += po.thrust_aero[k];
+        m_c += po.m_c[k];
+        m_s += po.m_s[k];
+        torque += po.torque[k];
+        if (accel_blades)
+          for (int c = 0; c < 6; ++c) {
+            accel->flap(k, c) = po.flap[c][k];
+            accel->u(c, k) = po.u[c][k];
+            accel->g(c, k) = po.g[c][k];
+          }
+        b0 += x.beta[k] / N;
+        b1c += 2.0 * x.beta[k] * trs[k].cp / N;
+        b1s += 2.0 * x.beta[k] * trs[k].sp / N;
+      }
     } else {
       for (int k = 0; k < N; ++k) {
-        brs[k] = BladeResult{};
-        blade_loads(in, trs[k], x.beta[k], x.beta_dot[k], fld, brs[k]);
+        const BladeTrig& tr = trs[k];
+        if (accel_blades) accel_blade(tr.cp, tr.sp, tr.cb, tr.sb, k, *accel);
+        BladeResult br{};
+        blade_loads(in, tr, x.beta[k], x.beta_dot[k], fld, br);
+        evals += n_el_;
+        double G = 0.0;
+        const double bdd = flap_accel(tr, x.beta[k], br, G);
+        xdot.beta[k] = x.beta_dot[k];
+        xdot.beta_dot[k] = bdd;
+        add_blade(tr, x.beta[k], bdd, G, br, 1.0);
+        b0 += x.beta[k] / N;
+        b1c += 2.0 * x.beta[k] * tr.cp / N;
+        b1s += 2.0 * x.beta[k] * tr.sp / N;
       }
-    }
-    for (int k = 0; k < N; ++k) {
-      const BladeTrig& tr = trs[k];
-      const BladeResult& br = brs[k];
-      evals += n_el_;
-      double G = 0.0;
-      const double bdd = flap_accel(tr, x.beta[k], br, G);
-      xdot.beta[k] = x.beta_dot[k];
-      xdot.beta_dot[k] = bdd;
-      add_blade(tr, x.beta[k], bdd, G, br, 1.0);
-      b0 += x.beta[k] / N;
-      b1c += 2.0 * x.beta[k] * tr.cp / N;
-      b1s += 2.0 * x.beta[k] * tr.sp / N;
     }
     L.a0 = b0;
     if (N >= 3) {

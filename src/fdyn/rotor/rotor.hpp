@@ -200,6 +200,9 @@ class RotorModel {
   //! A copy whose element kernel uses the given instruction-set level (tests and benchmarks; a
   //! level the CPU lacks falls back to the baseline). Results are bit-identical at every level.
   RotorModel with_simd_level(rotor_detail::SimdLevel level) const;
+  //! A copy whose individual-blade evaluations take the blades one at a time (false) or all in one
+  //! pass, one blade per lane (true, the default); the results are bit-identical (tests, benchmarks).
+  RotorModel with_blade_pass(bool on) const;
   //! The instruction-set level of the element kernel (the widest available unless FDYN_SIMD=baseline).
   rotor_detail::SimdLevel simd_level() const { return simd_level_; }
 
@@ -290,7 +293,8 @@ class RotorModel {
   rotor_detail::SectionLookup lookup_;  //!< inlined airfoil lookup (built from p_.airfoil)
   rotor_detail::SimdLevel simd_level_ = rotor_detail::SimdLevel::baseline;
   rotor_detail::BladeKernel kernel_ = &rotor_detail::blade_kernel_baseline;  //!< element kernel of simd_level_
-  rotor_detail::BladesKernel blades_kernel_ = &rotor_detail::blades_kernel_baseline;  //!< all blades, one per lane
+  //! The blade pass of individual-blade evaluations (all blades, one per lane); null: blade by blade.
+  rotor_detail::BladePass blade_pass_ = &rotor_detail::blade_pass_baseline;
 };
 
 //! Solves the Glauert inflow equation (eq. 12) for the induced ratio lambda_i given CT, mu >= 0 and
