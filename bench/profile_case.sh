@@ -55,8 +55,10 @@ accel_own = get(r'RotorModel::acceleration_response\(fdyn::RotorState const&, fd
 parts = [('whole process', total),
          ('run loop (simulate)', get(r'fdyn::simulate\(')),
          ('  rotors (evaluation and acceleration response)', rotor_eval + (0 if accel_nested else accel_own)),
-         # The element kernels: one blade per call (blade_loads) or all blades, one per lane.
-         ('    blade elements (element kernels)', get_sum(r'fdyn::rotor_detail::blades?_kernel_(avx2|baseline)\(')),
+         # The element kernels (one blade per call, from blade_loads) and the blade pass of the
+         # individual-blade form (all blades, one per lane: kernel inputs, elements, flap equation,
+         # hub-load terms, acceleration response).
+         ('    blade elements (element kernels, blade pass)', get_sum(r'fdyn::rotor_detail::(blade_pass|blades?_kernel)_(avx2|baseline)\(')),
          ('    per-blade kernel inputs (blade_input)', get(r'fdyn::RotorModel::blade_input\(')),
          ('    hub acceleration response', accel_nested or accel_own),
          ('  rotor/body acceleration coupling solve', get(r'fdyn::lu_solve<6>|PartialPivLU<Eigen::Matrix<double, 6, 6, 0, 6, 6> >::compute')),
@@ -89,6 +91,6 @@ for name, n in parts:
 elements = nd * 2 * 3 * 10   # 2 rotors x 3 blades x 10 Gauss points per derivative
 print()
 print(f"element evaluations in the derivatives: {elements/1e6:.2f} M = {elements/sim:.0f} per simulated second")
-print(f"instructions per element (element kernels, output evaluations counted as extra): {parts[3][1]/elements:.0f}")
+print(f"instructions per element (element kernels and blade pass, output evaluations counted as extra): {parts[3][1]/elements:.0f}")
 print(f"instructions per simulated second: {total/sim/1e6:.1f} M; outside the rotors: {100*(1-parts[2][1]/total):.0f} %")
 EOF

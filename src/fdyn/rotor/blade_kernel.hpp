@@ -67,9 +67,10 @@ void blade_kernel_avx2(const ElementArrays& el, int n_el, const double* grid, co
                        BladeSums& out);
 
 //! The blade pass of an individual-blade rotor evaluation, one blade per lane: the blades' kernel
-//! inputs (RotorModel::blade_input), the elements (as BladesKernel), the flap acceleration and the
-//! blade's terms of the hub loads (RotorModel::evaluate) and, when asked, its acceleration response
-//! (RotorModel::accel_blade); per lane the operations of those scalar forms in their order.
+//! inputs (RotorModel::blade_input), the elements (each lane summed in element order), the flap
+//! acceleration and the blade's terms of the hub loads (RotorModel::evaluate) and, when asked, its
+//! acceleration response (RotorModel::accel_blade); per lane the operations of those scalar forms
+//! in their order.
 inline constexpr int kPassBlades = 8;  //!< blades per pass (arrays padded to it)
 //! The rotor's terms, the same for every blade (names as in the scalar forms).
 struct BladePassRotor {
