@@ -51,17 +51,6 @@ inline Vec6 hub_coupling_input(const HubCoupling& h, const Vec6& y) {
   return out;
 }
 
-//! B^T g (an input-space row of the rotor's response, seen from the body accelerations):
-//! [C_bs g_f; C_bs g_w + r_hub x (C_bs g_f)] for g = [g_w; g_f].
-inline Vec6 hub_coupling_input_transpose(const HubCoupling& h, const Vec6& g) {
-  namespace d = hub_coupling_detail;
-  const Vec3 cf = d::mul(h.C_bs, g(3), g(4), g(5));
-  const Vec3 cw = d::mul(h.C_bs, g(0), g(1), g(2)) + d::cross(h.r_hub, cf);
-  Vec6 out;
-  out << cf, cw;
-  return out;
-}
-
 //! T l (shaft-axis hub loads [force_s; moment_s] -> body loads about the CG):
 //! [C_bs l_f; r_hub x (C_bs l_f) + C_bs l_m].
 inline Vec6 hub_coupling_output(const HubCoupling& h, const Vec6& l) {
@@ -71,6 +60,14 @@ inline Vec6 hub_coupling_output(const HubCoupling& h, const Vec6& l) {
   Vec6 out;
   out << f, m;
   return out;
+}
+
+//! B^T g (an input-space row of the rotor's response, seen from the body accelerations): with
+//! g = [g_w; g_f], [C_bs g_f; C_bs g_w + r_hub x (C_bs g_f)], i.e. T applied to [g_f; g_w].
+inline Vec6 hub_coupling_input_transpose(const HubCoupling& h, const Vec6& g) {
+  Vec6 swapped;
+  swapped << g.tail<3>(), g.head<3>();
+  return hub_coupling_output(h, swapped);
 }
 
 //! K += T A B for the rotor's response A = sum_k u_k g_k^T.
