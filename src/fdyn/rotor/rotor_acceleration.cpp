@@ -62,7 +62,6 @@ void RotorModel::accel_add_load(const AccelStation& st, const double* dbdd, doub
   }
 }
 
-
 void RotorModel::acceleration_response(const RotorState& x, const RotorInput& in, RotorAccelerationResponse& r) const {
   const int N = p_.n_blades;
   r.flap.setZero();
