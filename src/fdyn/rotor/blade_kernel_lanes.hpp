@@ -43,38 +43,64 @@ inline void grid_lookup(const double* grid, typename simd_lanes::V<N>::d alpha, 
   cd = n1 + t * (n3 - n1);
 }
 
+//! The seven terms of the blade sums of N elements (fields of BladeSums; q_shaft's term is
+//! subtracted).
+template <int N>
+struct ElementTerms {
+  typename simd_lanes::V<N>::d fn, ft, fb, m_flap, m_lag, m_rt, q_shaft;
+};
+
+//! One element's terms, lane by lane, the operations of the scalar element loop. Either the element
+//! or the blade differs between the lanes: E (the element's constants) and B (the blade's terms)
+//! are each a vector or a double, and every lane gets the same IEEE operations either way.
+template <int N, bool kRadialDrag, class E, class B>
+inline ElementTerms<N> element_terms(const double* grid, E rho, E rbar, E hcw, E twist, E r, B T0, B T1, B P0, B P1,
+                                     B R0, B theta_b, B cb, B sb, B grad, double e, double l0, double kind,
+                                     double rho_air) {
+  namespace sl = simd_lanes;
+  using vd = typename sl::V<N>::d;
+  using vm = typename sl::V<N>::m;
+  const vd zero = sl::splat<N>(0.0);
+  const vd vi = (l0 + grad * rbar) * kind;
+  const vd UT = T0 + T1 * rho;
+  const vd UP = P0 + P1 * rho + vi * cb;
+  const vd U2 = UT * UT + UP * UP;
+  const vm skip = U2 < 1e-12;  // U = 0: element skipped
+  const vd U = sl::select<N>(skip, zero, sl::sqrt<N>(U2));
+  const vd al = theta_b + twist - sl::atan2_fast<N>(UP, UT);
+  vd cl, cd;
+  grid_lookup<N>(grid, al, cl, cd);
+  const vd q = rho_air * hcw * U;  // times U: 0.5 rho c U^2 dr / U
+  ElementTerms<N> t;
+  t.fn = sl::select<N>(skip, zero, q * (cl * UT - cd * UP));
+  t.ft = sl::select<N>(skip, zero, -q * (cd * UT + cl * UP));
+  t.fb = kRadialDrag ? sl::select<N>(skip, zero, rho_air * hcw * cd * U * (R0 - vi * sb)) : zero;
+  t.m_flap = rho * t.fn;
+  t.m_lag = rho * t.ft;
+  t.m_rt = r * t.fn;
+  t.q_shaft = (e + rho * cb) * t.ft;
+  return t;
+}
+
 template <int N, bool kRadialDrag>
 inline void blade_kernel_lanes(const ElementArrays& A, int n_el, const double* grid, const BladeKernelInput& in,
                                BladeSums& r) {
   namespace sl = simd_lanes;
-  using vd = typename sl::V<N>::d;
-  using vm = typename sl::V<N>::m;
   static_assert(kPaddedElements % N == 0);
   double t_fn[kPaddedElements], t_ft[kPaddedElements], t_fb[kPaddedElements], t_mf[kPaddedElements],
       t_ml[kPaddedElements], t_mr[kPaddedElements], t_q[kPaddedElements];
-  const vd zero = sl::splat<N>(0.0);
-  const double T0 = in.T0, T1 = in.T1, P0 = in.P0, P1 = in.P1, R0 = in.R0, cb = in.cb, sb = in.sb, e = in.e;
   for (int k = 0; k < n_el; k += N) {
-    const vd rho = sl::load<N>(A.rho + k), rbar = sl::load<N>(A.rbar + k), hcw = sl::load<N>(A.half_c_w + k);
-    const vd vi = (in.l0 + in.grad * rbar) * in.kind;
-    const vd UT = T0 + T1 * rho;
-    const vd UP = P0 + P1 * rho + vi * cb;
-    const vd U2 = UT * UT + UP * UP;
-    const vm skip = U2 < 1e-12;  // U = 0: element skipped
-    const vd U = sl::select<N>(skip, zero, sl::sqrt<N>(U2));
-    const vd al = in.theta_b + sl::load<N>(A.twist + k) - sl::atan2_fast<N>(UP, UT);
-    vd cl, cd;
-    grid_lookup<N>(grid, al, cl, cd);
-    const vd q = in.rho_air * hcw * U;  // times U: 0.5 rho c U^2 dr / U
-    const vd fn = sl::select<N>(skip, zero, q * (cl * UT - cd * UP));
-    const vd ft = sl::select<N>(skip, zero, -q * (cd * UT + cl * UP));
-    sl::store<N>(t_fn + k, fn);
-    sl::store<N>(t_ft + k, ft);
-    if constexpr (kRadialDrag) sl::store<N>(t_fb + k, sl::select<N>(skip, zero, in.rho_air * hcw * cd * U * (R0 - vi * sb)));
-    sl::store<N>(t_mf + k, rho * fn);
-    sl::store<N>(t_ml + k, rho * ft);
-    sl::store<N>(t_mr + k, sl::load<N>(A.r + k) * fn);
-    sl::store<N>(t_q + k, (e + rho * cb) * ft);
+    const ElementTerms<N> t = element_terms<N, kRadialDrag>(
+        grid, sl::load<N>(A.rho + k), sl::load<N>(A.rbar + k), sl::load<N>(A.half_c_w + k), sl::load<N>(A.twist + k),
+        sl::load<N>(A.r + k), in.T0, in.T1, in.P0, in.P1, in.R0, in.theta_b, in.cb, in.sb, in.grad, in.e, in.l0,
+        in.kind, in.rho_air);
+    sl::store<N>(t_fn + k, t.fn);
+    sl::store<N>(t_ft + k, t.ft);
+    if constexpr (kRadialDrag) sl::store<N>(t_fb + k, t.fb);
+    sl::store<N>(t_mf + k, t.m_flap);
+    sl::store<N>(t_ml + k, t.m_lag);
+    sl::store<N>(t_mr + k, t.m_rt);
+    sl::store<N>(t_q + k, t.q_shaft);
   }
   for (int k = 0; k < n_el; ++k) {  // in element order: the sums of the scalar loop
     r.fn += t_fn[k];
@@ -92,44 +118,25 @@ template <int N>
 struct LaneBlades {
   typename simd_lanes::V<N>::d T0, T1, P0, P1, R0, theta_b, cb, sb, grad;
 };
-//! The seven blade sums of each lane.
-template <int N>
-struct LaneSums {
-  typename simd_lanes::V<N>::d fn, ft, fb, m_flap, m_lag, m_rt, q_shaft;
-};
 
 //! The elements of N blades, one per lane, element by element (the element constants shared by the
 //! lanes), each lane summing in element order: per lane the operations of blade_kernel_lanes.
 template <int N, bool kRadialDrag>
-inline LaneSums<N> lane_element_sums(const ElementArrays& A, int n_el, const double* grid, const LaneBlades<N>& b,
-                                     double e, double l0, double kind, double rho_air) {
-  namespace sl = simd_lanes;
-  using vd = typename sl::V<N>::d;
-  using vm = typename sl::V<N>::m;
-  const vd zero = sl::splat<N>(0.0);
-  LaneSums<N> r{zero, zero, zero, zero, zero, zero, zero};
+inline ElementTerms<N> lane_element_sums(const ElementArrays& A, int n_el, const double* grid, const LaneBlades<N>& b,
+                                         double e, double l0, double kind, double rho_air) {
+  const typename simd_lanes::V<N>::d zero = simd_lanes::splat<N>(0.0);
+  ElementTerms<N> r{zero, zero, zero, zero, zero, zero, zero};
   for (int k = 0; k < n_el; ++k) {
-    const double rho = A.rho[k], rbar = A.rbar[k], hcw = A.half_c_w[k];
-    const vd vi = (l0 + b.grad * rbar) * kind;
-    const vd UT = b.T0 + b.T1 * rho;
-    const vd UP = b.P0 + b.P1 * rho + vi * b.cb;
-    const vd U2 = UT * UT + UP * UP;
-    const vm skip = U2 < 1e-12;  // U = 0: element skipped
-    const vd U = sl::select<N>(skip, zero, sl::sqrt<N>(U2));
-    const vd al = b.theta_b + A.twist[k] - sl::atan2_fast<N>(UP, UT);
-    vd cl, cd;
-    grid_lookup<N>(grid, al, cl, cd);
-    const double rho_hcw = rho_air * hcw;
-    const vd q = rho_hcw * U;  // times U: 0.5 rho c U^2 dr / U
-    const vd fn = sl::select<N>(skip, zero, q * (cl * UT - cd * UP));
-    const vd ft = sl::select<N>(skip, zero, -q * (cd * UT + cl * UP));
-    r.fn = r.fn + fn;
-    r.ft = r.ft + ft;
-    if constexpr (kRadialDrag) r.fb = r.fb + sl::select<N>(skip, zero, rho_hcw * cd * U * (b.R0 - vi * b.sb));
-    r.m_flap = r.m_flap + rho * fn;
-    r.m_lag = r.m_lag + rho * ft;
-    r.m_rt = r.m_rt + A.r[k] * fn;
-    r.q_shaft = r.q_shaft - (e + rho * b.cb) * ft;
+    const ElementTerms<N> t =
+        element_terms<N, kRadialDrag>(grid, A.rho[k], A.rbar[k], A.half_c_w[k], A.twist[k], A.r[k], b.T0, b.T1, b.P0,
+                                      b.P1, b.R0, b.theta_b, b.cb, b.sb, b.grad, e, l0, kind, rho_air);
+    r.fn = r.fn + t.fn;
+    r.ft = r.ft + t.ft;
+    if constexpr (kRadialDrag) r.fb = r.fb + t.fb;
+    r.m_flap = r.m_flap + t.m_flap;
+    r.m_lag = r.m_lag + t.m_lag;
+    r.m_rt = r.m_rt + t.m_rt;
+    r.q_shaft = r.q_shaft - t.q_shaft;
   }
   return r;
 }
@@ -160,7 +167,7 @@ inline void blade_pass_lanes(const ElementArrays& A, int n_el, const double* gri
     lb.cb = cb;
     lb.sb = sb;
     lb.grad = R.lc * cp + R.ls * sp;
-    const LaneSums<N> br = lane_element_sums<N, kRadialDrag>(A, n_el, grid, lb, R.e, R.l0, R.kind, R.rho_air);
+    const ElementTerms<N> br = lane_element_sums<N, kRadialDrag>(A, n_el, grid, lb, R.e, R.l0, R.kind, R.rho_air);
     // Flap acceleration (evaluate's flap_accel).
     const vd G = R.neg_wd_sx * sp - R.wd_z * cp + (R.neg_w2_sx * cp + R.w2_z * sp);
     const vd f_n = (R.fx * cp - R.s_fz * sp) * sb + R.fy * cb;
