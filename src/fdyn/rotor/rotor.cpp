@@ -149,6 +149,14 @@ void RotorModel::init(bool build_lookup) {
   inertia_.nu2 = flap_nu2(p_.omega_nominal);
   inertia_.lock_number = kRhoSeaLevel * p_.airfoil->lift_slope() * p_.chord(0.75) * std::pow(R, 4) / inertia_.i_beta;
   k_delta3_ = std::tan(p_.delta3);
+  {
+    const BladeInertia& I = inertia_;
+    AccelTerms& a = accel_terms_;
+    a.ka = I.i_beta_a / I.i_beta;
+    a.ks = I.s_beta / I.i_beta;
+    a.c1 = (I.s_beta + e * I.mass) - I.s_beta * a.ka;
+    a.c2 = I.s_beta * a.ks;
+  }
 
   // Radial Gauss-Legendre quadrature on [r0, R] with per-element constants.
   n_el_ = o.n_radial;
@@ -475,11 +483,10 @@ void RotorModel::evaluate(const RotorState& x, const RotorInput& in, RotorState&
       pr.cr_s = cr_s;
       pr.neg_e = -e;
       pr.accel = accel_blades;
-      const double ka = I.i_beta_a / I.i_beta, ks = I.s_beta / I.i_beta;  // as accel_blade
-      pr.neg_ka = -ka;
-      pr.neg_ks = -ks;
-      pr.c1 = (I.s_beta + e * I.mass) - I.s_beta * ka;
-      pr.neg_c2 = -(I.s_beta * ks);
+      pr.neg_ka = -accel_terms_.ka;
+      pr.neg_ks = -accel_terms_.ks;
+      pr.c1 = accel_terms_.c1;
+      pr.neg_c2 = -accel_terms_.c2;
       rotor_detail::BladePassBlades bl{};
       for (int k = 0; k < N; ++k) {
         bl.cp[k] = trs[k].cp;

@@ -285,6 +285,12 @@ class RotorModel {
   BladeInertia inertia_;
   double solidity_ = 0.0;
   double k_delta3_ = 0.0;
+  //! An individual blade's acceleration-response coefficients (accel_blade): ka = I_beta_a / I_beta,
+  //! ks = S_beta / I_beta, c1 = int m r dr - S_beta ka, c2 = S_beta ks.
+  struct AccelTerms {
+    double ka, ks, c1, c2;
+  };
+  AccelTerms accel_terms_{};
   int n_el_ = 0;
   std::array<Element, kRotorMaxElements> el_{};
   ElementArrays el_soa_{};

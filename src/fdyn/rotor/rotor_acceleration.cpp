@@ -123,9 +123,7 @@ void RotorModel::accel_blade(double cp, double sp, double cb, double sb, int k, 
   // -cp) = dG/d omega_dot_s and n = (sb cp, cb, -s sb sp) = d f_n / d specific_force_s,
   // dQ = -(I_beta_a q, S_beta n) / I_beta and g = ((int m r dr - S_beta I_beta_a / I_beta) q, -S_beta^2 / I_beta n).
   const double s = p_.sense, e = p_.hinge_offset;
-  const BladeInertia& I = inertia_;
-  const double ka = I.i_beta_a / I.i_beta, ks = I.s_beta / I.i_beta;
-  const double c1 = (I.s_beta + e * I.mass) - I.s_beta * ka, c2 = I.s_beta * ks;
+  const double ka = accel_terms_.ka, ks = accel_terms_.ks, c1 = accel_terms_.c1, c2 = accel_terms_.c2;
   const double q0 = -s * sp, q2 = -cp;
   const double n0 = sb * cp, n1 = cb, n2 = -s * sb * sp;
   r.flap(k, 0) = -ka * q0;
