@@ -2,15 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 
 #include "fdyn/math/small_lu.hpp"
 
 namespace fdyn {
 namespace {
 
-// Reference: Eigen's PartialPivLU, whose operations lu_solve repeats in the same order: the solutions
-// are bit-identical (EXPECT_EQ on doubles) over random well- and badly-scaled 6x6 and 3x3 systems,
-// and the residual of the solution is at round-off (1e-12 relative) as a check of the solve itself.
+// Reference: Eigen's PartialPivLU, whose steps lu_solve follows, multiplying by the pivots'
+// reciprocals where Eigen divides: over random well- and badly-scaled 6x6 and 3x3 systems the two
+// solutions agree to 16 N eps times the condition number kappa_inf = |A|_inf |A^-1|_inf (the
+// forward-error bound of two backward-stable solves differing by one rounding per operation), and
+// the residual of the solution is at round-off (1e-12 relative) as a check of the solve itself.
 template <int N>
 void check_against_eigen(int trials) {
   using M = Eigen::Matrix<double, N, N>;
@@ -29,7 +32,9 @@ void check_against_eigen(int trials) {
       for (int c = 0; c < N; ++c) A(r, c) = scale * uni() + (r == c ? (t % 3) * 5.0 : 0.0);
     }
     const V x = lu_solve<N>(A, b), ref = A.partialPivLu().solve(b);
-    for (int r = 0; r < N; ++r) ASSERT_EQ(x(r), ref(r)) << "trial " << t << " row " << r;
+    const double kappa = A.cwiseAbs().rowwise().sum().maxCoeff() * A.inverse().cwiseAbs().rowwise().sum().maxCoeff();
+    const double tol = 16.0 * N * std::numeric_limits<double>::epsilon() * kappa * ref.cwiseAbs().maxCoeff();
+    for (int r = 0; r < N; ++r) ASSERT_NEAR(x(r), ref(r), tol) << "trial " << t << " row " << r;
     EXPECT_LE((A * x - b).norm(), 1e-12 * (A.norm() * x.norm() + b.norm()));
   }
 }

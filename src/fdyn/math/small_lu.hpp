@@ -1,11 +1,13 @@
 #pragma once
 //! Solution of a small dense linear system A x = b (fixed size N <= 8) by LU decomposition with
-//! partial pivoting, written out for the compiler to unroll. It performs Eigen 3.4's
-//! PartialPivLU<Matrix<double, N, N>>::solve() operations in the same order (pivot search, row swaps,
-//! column scaling by division, rank-1 updates, unit-lower then upper triangular solves with Eigen's
-//! pairwise sums), so the result is bit-identical to it (unit test), at a fraction of the
-//! instructions (no dynamic-size kernels, no norm estimate). A zero pivot gives inf/NaN, as Eigen.
-//! Pure function, no allocation.
+//! partial pivoting, written out for the compiler to unroll. It follows Eigen 3.4's
+//! PartialPivLU<Matrix<double, N, N>>::solve() (pivot search, row swaps, column scaling, rank-1
+//! updates, unit-lower then upper triangular solves with Eigen's pairwise sums) at a fraction of the
+//! instructions (no dynamic-size kernels, no norm estimate), with one difference: the column scaling
+//! and the upper solve multiply by the pivot's reciprocal instead of dividing by it (N divisions
+//! instead of N (N + 1) / 2 - 1 + N). Each such product differs from the quotient by at most one
+//! rounding, so the solution agrees with Eigen's to round-off times the condition number (unit
+//! test). A zero pivot gives inf/NaN, as Eigen. Pure function, no allocation.
 #include <cmath>
 #include <utility>
 
@@ -43,8 +45,8 @@ Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const
         for (int c = 0; c < N; ++c) std::swap(a[k][c], a[p][c]);
         std::swap(perm[k], perm[p]);
       }
-      const double piv = a[k][k];
-      for (int r = k + 1; r < N; ++r) a[r][k] /= piv;
+      const double inv_piv = 1.0 / a[k][k];
+      for (int r = k + 1; r < N; ++r) a[r][k] *= inv_piv;
     }
     // Rank-1 update, two columns per vector (each element gets the same one operation in any order).
 #pragma GCC unroll 8
@@ -69,7 +71,7 @@ Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const
       for (int j = 0; j < len; ++j) t[j] = a[i][i + 1 + j] * x[i + 1 + j];
       x[i] -= small_lu_detail::pairwise_sum(t, len);
     }
-    x[i] /= a[i][i];
+    x[i] *= 1.0 / a[i][i];
   }
   Eigen::Matrix<double, N, 1> out;
   for (int i = 0; i < N; ++i) out(i) = x[i];
