@@ -210,8 +210,13 @@ SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const Airframe
   const double inv_piea = 1.0 / (kPi * p.oswald * p.aspect_ratio);
   // Dynamic pressure times strip area per V^2; qS / V = q_area V needs no division.
   const double q_area = 0.5 * k.density * strip_area * p.q_ratio;
-  double cl_sum = 0.0;
+  // The sums in four partials, strip i adding to partial i mod 4 (aero_detail::kStripPartials).
+  constexpr int P = aero_detail::kStripPartials;
+  Vec3 force[P], moment[P];
+  double lift[P], cl[P], wash[P], mae[P];
+  for (int j = 0; j < P; ++j) force[j].setZero(), moment[j].setZero(), lift[j] = cl[j] = wash[j] = mae[j] = 0.0;
   for (int i = 0; i < p.strips; ++i) {
+    const int j = i % P;
     const Vec3& pos = p.strip_pos_b[i];
     Vec3 v = k.point_velocity(pos);  // strip velocity relative to the undisturbed air
     double wash_w = 0.0;
@@ -222,7 +227,7 @@ SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const Airframe
         wash_w = std::max(wash_w, wt);
       }
     }
-    res.wash_fraction += wash_w / p.strips;
+    wash[j] += wash_w / p.strips;
     const double u = v.dot(x_s), wn = v.dot(y_s);
     const double V2 = u * u + wn * wn;  // the spanwise component carries no load (no sweep)
     if (V2 < 1e-12) continue;
@@ -238,20 +243,25 @@ SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const Airframe
     alpha = wrap_pi(alpha);
     const StripSolution st = p.strip_table.empty() ? solve_strip(p, alpha) : p.strip_table(alpha);
     const double ai = st.alpha_i;
-    const double cl = st.cl;
-    const double cd = std::max(p.cxa0 + p.k_profile * cl * cl, st.cd_section) + cl * cl * inv_piea;
-    res.max_alpha_eff = std::max(res.max_alpha_eff, std::abs(wrap_pi(alpha - ai - p.alpha0)));
+    const double c_l = st.cl;
+    const double cd = std::max(p.cxa0 + p.k_profile * c_l * c_l, st.cd_section) + c_l * c_l * inv_piea;
+    mae[j] = std::max(mae[j], std::abs(wrap_pi(alpha - ai - p.alpha0)));
     const double qS = q_area * V2, qV = q_area * V;  // qV = qS / V
     // Lift perpendicular to the in-plane flow, drag along it (surface frame components).
-    const double fx = qV * (cl * (-wn) - cd * u);
-    const double fy = qV * (cl * u - cd * wn);
+    const double fx = qV * (c_l * (-wn) - cd * u);
+    const double fy = qV * (c_l * u - cd * wn);
     const Vec3 F = fx * x_s + fy * y_s;
-    res.loads.force_b += F;
-    res.loads.moment_b += (pos - k.cg_b).cross(F) + (qS * p.chord * st.cm) * z_s;
-    res.lift += fy;
-    cl_sum += cl;
+    force[j] += F;
+    moment[j] += (pos - k.cg_b).cross(F) + (qS * p.chord * st.cm) * z_s;
+    lift[j] += fy;
+    cl[j] += c_l;
   }
-  res.lift_coefficient = cl_sum / p.strips;
+  res.loads.force_b += (force[0] + force[1]) + (force[2] + force[3]);
+  res.loads.moment_b += (moment[0] + moment[1]) + (moment[2] + moment[3]);
+  res.lift += (lift[0] + lift[1]) + (lift[2] + lift[3]);
+  res.wash_fraction += (wash[0] + wash[1]) + (wash[2] + wash[3]);
+  for (int j = 0; j < P; ++j) res.max_alpha_eff = std::max(res.max_alpha_eff, mae[j]);
+  res.lift_coefficient = (0.0 + ((cl[0] + cl[1]) + (cl[2] + cl[3]))) / p.strips;
   return res;
 }
 

@@ -1,11 +1,11 @@
 #pragma once
 //! The strip kernel of a lifting surface (surface_loads, aero/lifting_surface.hpp) with a tabulated
 //! strip solution: each strip's flow (velocity, rotor wash, angle), its solution, forces and
-//! moments, several strips per SIMD vector, summed in strip order. Compiled twice: two lanes with the
-//! baseline instruction set (strip_kernel.cpp) and four lanes with AVX2 (strip_kernel_avx2.cpp),
-//! chosen at run time (math/simd_level.hpp). Both repeat the operations of surface_loads_scalar()
-//! in its order, so they are bit-identical to it (unit test). Plain data only here (see
-//! math/simd_lanes.hpp for why).
+//! moments, several strips per SIMD vector, summed in four partial sums (kStripPartials). Compiled
+//! twice: two lanes with the baseline instruction set (strip_kernel.cpp) and four lanes with AVX2
+//! (strip_kernel_avx2.cpp), chosen at run time (math/simd_level.hpp). Both repeat the operations of
+//! surface_loads_scalar() in its order, so they are bit-identical to it (unit test). Plain data only
+//! here (see math/simd_lanes.hpp for why).
 #include <cstdint>
 
 #include "fdyn/math/simd_level.hpp"
@@ -15,6 +15,9 @@ namespace fdyn::aero_detail {
 inline constexpr int kStripArrayLength = 32;  //!< = kMaxSurfaceStrips, a multiple of every lane count
 inline constexpr int kStripMaxWashes = 4;
 inline constexpr int kStripMaxControls = 3;
+//! The sums over the strips run as four partial sums, strip i adding to partial i mod 4, combined as
+//! (p0 + p1) + (p2 + p3): the same additions with two lanes, four lanes or one strip at a time.
+inline constexpr int kStripPartials = 4;
 
 //! Per surface, from LiftingSurfaceParams::finalize(): strip points (padded by repeating the last
 //! strip) and, per control, the strips it covers (mask: all bits set) with the factor of its angle

@@ -53,11 +53,19 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
   using vm = typename sl::V<N>::m;
   constexpr double kPi = std::numbers::pi;
   static_assert(kStripArrayLength % N == 0);
+  static_assert(kStripPartials % N == 0);
+  constexpr int G = kStripPartials / N;  // accumulator vectors per sum: strip i adds to partial i mod 4
   const StripArrays& A = *in.arrays;
-  double s_skip[kStripArrayLength], s_wash[kStripArrayLength], s_f[3][kStripArrayLength], s_m[3][kStripArrayLength],
-      s_fy[kStripArrayLength], s_cl[kStripArrayLength], s_mae[kStripArrayLength];
+  const vd zero = sl::splat<N>(0.0);
+  vd a_f[G][3], a_m[G][3], a_fy[G], a_cl[G], a_wash[G], a_mae[G];
+  for (int g = 0; g < G; ++g) {
+    for (int c = 0; c < 3; ++c) a_f[g][c] = zero, a_m[g][c] = zero;
+    a_fy[g] = zero, a_cl[g] = zero, a_wash[g] = zero, a_mae[g] = zero;
+  }
+  const double n_strips = in.strips;
   const double* T = in.table;
   for (int i = 0; i < in.strips; i += N) {
+    const int g = (i / N) % G;
     // The strip's flow: velocity relative to the air, rotor wash, in-plane speed, geometric angle.
     const vd px = sl::load<N>(A.x + i), py = sl::load<N>(A.y + i), pz = sl::load<N>(A.z + i);
     const vd ax = px - in.cg[0], ay = py - in.cg[1], az = pz - in.cg[2];  // pos - cg
@@ -114,29 +122,41 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
     const vd fy = qV * (cl * u - cd * wn);
     const vd F0 = fx * in.xs[0] + fy * in.ys[0], F1 = fx * in.xs[1] + fy * in.ys[1], F2 = fx * in.xs[2] + fy * in.ys[2];
     const vd cmq = qS * in.chord * cm;
-    sl::store<N>(s_f[0] + i, F0);
-    sl::store<N>(s_f[1] + i, F1);
-    sl::store<N>(s_f[2] + i, F2);
-    sl::store<N>(s_m[0] + i, (ay * F2 - az * F1) + cmq * in.zs[0]);  // (pos - cg) x F + qS c cm z_s
-    sl::store<N>(s_m[1] + i, (az * F0 - ax * F2) + cmq * in.zs[1]);
-    sl::store<N>(s_m[2] + i, (ax * F1 - ay * F0) + cmq * in.zs[2]);
-    sl::store<N>(s_fy + i, fy);
-    sl::store<N>(s_cl + i, cl);
-    sl::store<N>(s_mae + i, mae);
-    sl::store<N>(s_wash + i, wash_w);
-    sl::store<N>(s_skip + i, sl::select<N>(V2 < 1e-12, sl::splat<N>(1.0), sl::splat<N>(0.0)));
+    // Each lane adds to its partial sum (padding lanes and strips without in-plane flow add 0).
+    const vm real = sl::iota<N>(static_cast<double>(i)) < n_strips;
+    const vm loaded = real & ~(V2 < 1e-12);
+    const vd M0 = (ay * F2 - az * F1) + cmq * in.zs[0];  // (pos - cg) x F + qS c cm z_s
+    const vd M1 = (az * F0 - ax * F2) + cmq * in.zs[1];
+    const vd M2 = (ax * F1 - ay * F0) + cmq * in.zs[2];
+    a_f[g][0] = a_f[g][0] + sl::select<N>(loaded, F0, zero);
+    a_f[g][1] = a_f[g][1] + sl::select<N>(loaded, F1, zero);
+    a_f[g][2] = a_f[g][2] + sl::select<N>(loaded, F2, zero);
+    a_m[g][0] = a_m[g][0] + sl::select<N>(loaded, M0, zero);
+    a_m[g][1] = a_m[g][1] + sl::select<N>(loaded, M1, zero);
+    a_m[g][2] = a_m[g][2] + sl::select<N>(loaded, M2, zero);
+    a_fy[g] = a_fy[g] + sl::select<N>(loaded, fy, zero);
+    a_cl[g] = a_cl[g] + sl::select<N>(loaded, cl, zero);
+    a_mae[g] = sl::select<N>(loaded & (a_mae[g] < mae), mae, a_mae[g]);  // std::max
+    a_wash[g] = a_wash[g] + sl::select<N>(real, wash_w / n_strips, zero);
   }
-  // Sums in strip order (the additions of the scalar form).
-  const double n_strips = in.strips;
-  for (int i = 0; i < in.strips; ++i) {
-    res.wash_fraction += s_wash[i] / n_strips;
-    if (s_skip[i] != 0.0) continue;
-    for (int c = 0; c < 3; ++c) res.force[c] += s_f[c][i];
-    for (int c = 0; c < 3; ++c) res.moment[c] += s_m[c][i];
-    res.max_alpha_eff = res.max_alpha_eff < s_mae[i] ? s_mae[i] : res.max_alpha_eff;  // std::max
-    res.lift += s_fy[i];
-    res.cl_sum += s_cl[i];
+  // The four partial sums, combined as the scalar form does: (p0 + p1) + (p2 + p3).
+  auto total = [](const vd (&a)[G]) {
+    double p[kStripPartials];
+    for (int g = 0; g < G; ++g)
+      for (int l = 0; l < N; ++l) p[g * N + l] = a[g][l];
+    return (p[0] + p[1]) + (p[2] + p[3]);
+  };
+  for (int c = 0; c < 3; ++c) {
+    vd f[G], m[G];
+    for (int g = 0; g < G; ++g) f[g] = a_f[g][c], m[g] = a_m[g][c];
+    res.force[c] += total(f);
+    res.moment[c] += total(m);
   }
+  res.lift += total(a_fy);
+  res.cl_sum += total(a_cl);
+  res.wash_fraction += total(a_wash);
+  for (int g = 0; g < G; ++g)
+    for (int l = 0; l < N; ++l) res.max_alpha_eff = res.max_alpha_eff < a_mae[g][l] ? a_mae[g][l] : res.max_alpha_eff;
 }
 
 }  // namespace

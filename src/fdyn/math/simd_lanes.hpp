@@ -62,6 +62,13 @@ inline typename V<N>::d splat(double a) {
   for (int l = 0; l < N; ++l) v[l] = a;
   return v;
 }
+//! (a, a + 1, ..., a + N - 1): lane indices.
+template <int N>
+inline typename V<N>::d iota(double a) {
+  typename V<N>::d v;
+  for (int l = 0; l < N; ++l) v[l] = a + l;
+  return v;
+}
 template <int N>
 inline typename V<N>::m as_bits(typename V<N>::d v) {
   typename V<N>::m m;
