@@ -261,7 +261,7 @@ SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const Airframe
   res.lift += (lift[0] + lift[1]) + (lift[2] + lift[3]);
   res.wash_fraction += (wash[0] + wash[1]) + (wash[2] + wash[3]);
   for (int j = 0; j < P; ++j) res.max_alpha_eff = std::max(res.max_alpha_eff, mae[j]);
-  res.lift_coefficient = (0.0 + ((cl[0] + cl[1]) + (cl[2] + cl[3]))) / p.strips;
+  res.lift_coefficient = (0.0 + ((cl[0] + cl[1]) + (cl[2] + cl[3]))) / p.strips;  // (0 +: the kernel's sum)
   return res;
 }
 

@@ -4,9 +4,9 @@
 //! PartialPivLU<Matrix<double, N, N>>::solve() (pivot search, row swaps, column scaling, rank-1
 //! updates, unit-lower then upper triangular solves with Eigen's pairwise sums) at a fraction of the
 //! instructions (no dynamic-size kernels, no norm estimate), with one difference: the column scaling
-//! and the upper solve multiply by the pivot's reciprocal instead of dividing by it (N divisions
-//! instead of N (N + 1) / 2 - 1 + N). Each such product differs from the quotient by at most one
-//! rounding, so the solution agrees with Eigen's to round-off times the condition number (unit
+//! and the upper solve multiply by the pivot's reciprocal instead of dividing by it (2 N - 1
+//! divisions instead of N (N - 1) / 2 + N). Each such product differs from the quotient by at most
+//! one rounding, so the solution agrees with Eigen's to round-off times the condition number (unit
 //! test). A zero pivot gives inf/NaN, as Eigen. Pure function, no allocation.
 #include <cmath>
 #include <utility>
