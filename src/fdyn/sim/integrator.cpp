@@ -56,8 +56,9 @@ constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -
 Integrator::Integrator(IntegratorSettings s, std::size_t n)
     : s_(s), h_next_(s.step), k1_(n), k2_(n), k3_(n), k4_(n), k5_(n), k6_(n), k7_(n), xt_(n), xn_(n), err_(n) {}
 
-void Integrator::rk4_step(const OdeFunction& f, double t, double h, Vec& x) {
-  f(t, x, k1_);
+void Integrator::rk4_step(const OdeFunction& f, double t, double h, Vec& x, const Vec* k1) {
+  if (k1) k1_ = *k1, ++stats_.first_stages_given;
+  else f(t, x, k1_);
   xt_ = x + 0.5 * h * k1_;
   f(t + 0.5 * h, xt_, k2_);
   xt_ = x + 0.5 * h * k2_;
@@ -83,8 +84,9 @@ void Integrator::dp_stages(const OdeFunction& f, double t, double h, const Vec& 
   xn_ = x + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
 }
 
-void Integrator::rk5_step(const OdeFunction& f, double t, double h, Vec& x) {
-  f(t, x, k1_);
+void Integrator::rk5_step(const OdeFunction& f, double t, double h, Vec& x, const Vec* k1) {
+  if (k1) k1_ = *k1, ++stats_.first_stages_given;
+  else f(t, x, k1_);
   dp_stages(f, t, h, x);
   x = xn_;
   stats_.evaluations += 6;
@@ -92,7 +94,7 @@ void Integrator::rk5_step(const OdeFunction& f, double t, double h, Vec& x) {
 }
 
 void Integrator::advance(const OdeFunction& f, double t0, double t1, Vec& x,
-                         const std::function<void(double, Vec&)>& after_step) {
+                         const std::function<void(double, Vec&)>& after_step, const Vec* f0) {
   if (!(t1 > t0)) return;
   if (fixed_step(s_.method)) {
     // Whole number of equal steps no longer than `step`: lands on t1 without a sliver step.
@@ -101,14 +103,16 @@ void Integrator::advance(const OdeFunction& f, double t0, double t1, Vec& x,
     const double h = span / static_cast<double>(n);
     for (long i = 0; i < n; ++i) {
       const double t = t0 + static_cast<double>(i) * h;
-      if (s_.method == IntegratorSettings::Method::rk4) rk4_step(f, t, h, x);
-      else rk5_step(f, t, h, x);
+      const Vec* k1 = i == 0 ? f0 : nullptr;
+      if (s_.method == IntegratorSettings::Method::rk4) rk4_step(f, t, h, x, k1);
+      else rk5_step(f, t, h, x, k1);
       if (after_step) after_step(i + 1 == n ? t1 : t + h, x);
     }
     return;
   }
   double t = t0;
-  f(t, x, k1_);
+  if (f0) k1_ = *f0, ++stats_.first_stages_given;
+  else f(t, x, k1_);
   ++stats_.evaluations;
   double h = std::min(h_next_, s_.max_step);
   double err_prev = 1e-4;

@@ -36,7 +36,8 @@ IntegratorSettings read_integrator(const ConfigNode& n);
 struct IntegrationStats {
   long steps = 0;         //!< accepted steps
   long rejected = 0;      //!< dopri5 rejected steps
-  long evaluations = 0;   //!< calls of f
+  long evaluations = 0;   //!< derivative evaluations of the steps (f(t, x) handed in counts, below)
+  long first_stages_given = 0;  //!< of those, first stages handed in (Integrator::advance's f0)
 };
 
 class Integrator {
@@ -44,15 +45,17 @@ class Integrator {
   Integrator(IntegratorSettings s, std::size_t n);
   //! Advances x from t0 to t1 exactly (steps shortened to land on t1). Throws NumericalError
   //! when dopri5 needs a step below min_step. `after_step(t, x)` is called after each accepted
-  //! step (normalisation, divergence checks).
+  //! step (normalisation, divergence checks). `f0`, when given, is f(t0, x) already evaluated (the
+  //! first stage is then not evaluated again; the results are the same).
   void advance(const OdeFunction& f, double t0, double t1, Vec& x,
-               const std::function<void(double, Vec&)>& after_step = {});
+               const std::function<void(double, Vec&)>& after_step = {}, const Vec* f0 = nullptr);
   const IntegrationStats& stats() const { return stats_; }
   const IntegratorSettings& settings() const { return s_; }
 
  private:
-  void rk4_step(const OdeFunction& f, double t, double h, Vec& x);
-  void rk5_step(const OdeFunction& f, double t, double h, Vec& x);
+  //! One step; k1 = f(t, x) when already known (else evaluated).
+  void rk4_step(const OdeFunction& f, double t, double h, Vec& x, const Vec* k1);
+  void rk5_step(const OdeFunction& f, double t, double h, Vec& x, const Vec* k1);
   //! Stages 2..6 of Dormand-Prince from k1_ = f(t, x) into k2_..k6_; xn_ = the 5th-order solution.
   void dp_stages(const OdeFunction& f, double t, double h, const Vec& x);
   IntegratorSettings s_;

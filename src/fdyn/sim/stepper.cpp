@@ -53,6 +53,7 @@ void Stepper::reset(double t0, const Vec& x0, const Vec& u0) {
                      " states and " + std::to_string(nu) + " inputs, got " + std::to_string(x0.size()) + " and " +
                      std::to_string(u0.size()));
   integ_ = Integrator(settings_, static_cast<std::size_t>(nx));
+  f_at_end_valid_ = false;
   t0_ = t_ = t0;
   x_ = x0;
   u_ = u0;
@@ -94,6 +95,7 @@ void Stepper::set_inputs(const Vec& u) {
     throw InputError("inputs: expected " + std::to_string(u_.size()) + " values for vehicle '" + vehicle_->name() +
                      "', got " + std::to_string(u.size()));
   u_ = u;
+  f_at_end_valid_ = false;
 }
 
 bool Stepper::advance_to(double t1) {
@@ -110,10 +112,14 @@ bool Stepper::advance_to(double t1) {
     v.derivatives(tt, xx, u_continuous_, env, dx);
   };
   const auto after = [this](double tt, Vec& xx) { check(tt, xx); };
+  // The derivative the last call's output evaluation left (at this t_, x_, u_) starts the first step.
+  const Vec* f0 = f_at_end_valid_ && !continuous ? &f_at_end_ : nullptr;
+  f_at_end_valid_ = false;
   while (t_ < t1 - kTimeEps * std::max(1.0, std::abs(t1))) {
     double t_next = t1;
     for (double ns : next_sample_) t_next = std::min(t_next, ns);
-    integ_.advance(f, t_, t_next, x_, after);
+    integ_.advance(f, t_, t_next, x_, after, f0);
+    f0 = nullptr;
     t_ = t_next;
     const double tol = kTimeEps * std::max(1.0, std::abs(t_));
     bool due = false, full = false;
@@ -135,8 +141,15 @@ bool Stepper::advance_to(double t1) {
   }
   // The runner's checks at an output instant: finite outputs, height inside the atmosphere
   // model's range, the scenario's stop height, the sane range when it stops the run.
-  if (continuous) continuous->apply(t_, u_);
-  v.output(t_, x_, u_, env_, y_);
+  if (continuous) {
+    continuous->apply(t_, u_);
+    v.output(t_, x_, u_, env_, y_);
+  } else {
+    // One evaluation for the outputs and the next step's first stage (the same (t, x, u)).
+    f_at_end_.resize(x_.size());
+    v.output_and_derivatives(t_, x_, u_, env_, y_, f_at_end_);
+    f_at_end_valid_ = true;
+  }
   check_outputs();
   const int h = v.output_index("y_g");
   if (stop_below_height_ && h >= 0 && y_[h] < *stop_below_height_) {

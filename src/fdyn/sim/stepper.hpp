@@ -66,6 +66,10 @@ class Stepper {
   std::shared_ptr<const InputSchedule> continuous_;
   bool stop_outside_sane_ = false;
   Vec u_continuous_;
+  //! f(t_, x_, u_) from the evaluation at the end of the last advance_to() (the outputs' evaluation),
+  //! the first stage of the next integrator step while valid (nothing changed since).
+  Vec f_at_end_;
+  bool f_at_end_valid_ = false;
   Integrator integ_;
   double t0_ = 0.0, t_ = 0.0;
   Vec x_, u_, y_;

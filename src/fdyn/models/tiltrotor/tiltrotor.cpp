@@ -400,6 +400,18 @@ int TiltrotorVehicle::cheap_output_count() const { return kStandardOutputCount +
 void TiltrotorVehicle::output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const {
   TiltrotorEval e;
   evaluate(t, x, u, env, e, nullptr);
+  outputs_of(t, x, u, env, e, y);
+}
+
+void TiltrotorVehicle::output_and_derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y,
+                                              Vec& xdot) const {
+  TiltrotorEval e;
+  evaluate(t, x, u, env, e, xdot.data());
+  outputs_of(t, x, u, env, e, y);
+}
+
+void TiltrotorVehicle::outputs_of(double t, const Vec& x, const Vec& u, const Environment& env, const TiltrotorEval& e,
+                                  Vec& y) const {
   standard_output(t, x, u, env, y);  // sizes y, fills the standard columns and the nacelle's two
   double* o = y.data() + cheap_output_count();
   auto clampu = [&](int i) { return std::clamp(u(i), p_.input_range[i][0], p_.input_range[i][1]); };

@@ -116,6 +116,9 @@ class TiltrotorVehicle final : public Vehicle {
   Vec default_input() const override;
   void derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& xdot) const override;
   void output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const override;
+  //! One evaluation for both (the outputs come from the evaluation behind the derivatives).
+  void output_and_derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y,
+                              Vec& xdot) const override;
   //! The cheap columns (cheap_output_count) from the state, the inputs and the wind alone (no
   //! rotor/airframe evaluation).
   void standard_output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const override;
@@ -144,6 +147,8 @@ class TiltrotorVehicle final : public Vehicle {
     std::array<Mat3, kMassTerms> J{};   //!< [kg m^2]
   } mass_terms_;
   void fit_mass_terms();
+  //! The outputs y (output()) from the evaluation e at (t, x, u).
+  void outputs_of(double t, const Vec& x, const Vec& u, const Environment& env, const TiltrotorEval& e, Vec& y) const;
   //! mass_at() from the cosine and sine of the nacelle angle.
   void mass_at(double cos_delta, double sin_delta, Vec3& cg_b, Mat3& J, Mat3* dJ_ddelta) const;
   //! Cosine and sine of each rotor mounting's tilt_ref (for mounting_pose()).
