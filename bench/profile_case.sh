@@ -91,6 +91,6 @@ for name, n in parts:
 elements = nd * 2 * 3 * 10   # 2 rotors x 3 blades x 10 Gauss points per derivative
 print()
 print(f"element evaluations in the derivatives: {elements/1e6:.2f} M = {elements/sim:.0f} per simulated second")
-print(f"instructions per element (element kernels and blade pass, output evaluations counted as extra): {parts[3][1]/elements:.0f}")
+print(f"instructions per element (element kernels and blade pass; the initial trim's evaluations counted as extra): {parts[3][1]/elements:.0f}")
 print(f"instructions per simulated second: {total/sim/1e6:.1f} M; outside the rotors: {100*(1-parts[2][1]/total):.0f} %")
 EOF
