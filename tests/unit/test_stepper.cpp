@@ -44,10 +44,11 @@ TEST(Stepper, TiltrotorWithAutopilotEqualsRunBitForBit) {
 }
 
 // At an output instant the stepper evaluates the outputs and the next step's first stage together
-// (Vehicle::output_and_derivatives); set_inputs() with the same inputs drops that derivative, so the
+// (Vehicle::output_with_derivatives); set_inputs() with the same inputs drops that derivative, so the
 // step evaluates its first stage itself. Both must give the same run bit for bit, the first with
-// its first stage handed in once per advance_to() after the first.
-void expect_first_stage_reuse_exact(const Scenario& s, int chunks) {
+// its first stage handed in once per advance_to() after the first when the vehicle gives it
+// (the tiltrotor), never otherwise (the rigid-body sphere: outputs alone).
+void expect_first_stage_reuse_exact(const Scenario& s, int chunks, bool given) {
   Stepper a(s.vehicle, s.environment, s.controllers, s.run.integrator, s.run.stop_below_height);
   Stepper b(s.vehicle, s.environment, s.controllers, s.run.integrator, s.run.stop_below_height);
   a.reset(s.run.t0, s.x0, s.u0);
@@ -62,20 +63,22 @@ void expect_first_stage_reuse_exact(const Scenario& s, int chunks) {
   }
   EXPECT_EQ(a.stats().steps, b.stats().steps);
   EXPECT_EQ(a.stats().evaluations, b.stats().evaluations);
-  EXPECT_EQ(a.stats().first_stages_given, chunks - 1);
+  EXPECT_EQ(a.stats().first_stages_given, given ? chunks - 1 : 0);
   EXPECT_EQ(b.stats().first_stages_given, 0);
 }
 
 TEST(Stepper, OutputEvaluationStartsTheNextStepExactly) {
   Scenario s = load_scenario(test::source_path("data/scenarios/tiltrotor_case5_hover_climb.yaml"));
-  expect_first_stage_reuse_exact(s, 4);  // RK5, 10 ms steps, 0.1 s output period
+  expect_first_stage_reuse_exact(s, 4, true);  // RK5, 10 ms steps, 0.1 s output period
   s.run.integrator.method = IntegratorSettings::Method::rk4;
-  expect_first_stage_reuse_exact(s, 4);
+  expect_first_stage_reuse_exact(s, 4, true);
+  s.run.integrator.method = IntegratorSettings::Method::dopri5;
+  expect_first_stage_reuse_exact(s, 4, true);
   test::TempDir tmp;
   const auto f = tmp.write("s.yaml", "vehicle: " + test::source_path("data/vehicles/sphere.yaml").string() +
                                          "\nduration: 3\noutput_rate: 20\nintegrator: {method: dopri5, rtol: 1e-9}\n"
                                          "initial: {position_g: [0, 3000, 0], velocity_g: [20, 0, 0]}\n");
-  expect_first_stage_reuse_exact(load_scenario(f), 20);
+  expect_first_stage_reuse_exact(load_scenario(f), 20, false);
 }
 
 // The tiltrotor's one-evaluation form equals its output() and derivatives() bit for bit.
@@ -88,7 +91,7 @@ TEST(Stepper, TiltrotorOutputAndDerivativesEqualTheTwoCalls) {
     Vec y1(static_cast<Eigen::Index>(v.outputs().size())), y2 = y1, d1(x.size()), d2(x.size());
     v.output(0.3, x, s.u0, s.environment, y1);
     v.derivatives(0.3, x, s.u0, s.environment, d1);
-    v.output_and_derivatives(0.3, x, s.u0, s.environment, y2, d2);
+    EXPECT_TRUE(v.output_with_derivatives(0.3, x, s.u0, s.environment, y2, d2));
     EXPECT_EQ(y1, y2) << "trial " << trial;
     EXPECT_EQ(d1, d2) << "trial " << trial;
   }

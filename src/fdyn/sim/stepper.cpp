@@ -145,10 +145,9 @@ bool Stepper::advance_to(double t1) {
     continuous->apply(t_, u_);
     v.output(t_, x_, u_, env_, y_);
   } else {
-    // One evaluation for the outputs and the next step's first stage (the same (t, x, u)).
+    // The outputs, and the next step's first stage (the same (t, x, u)) when it comes with them.
     f_at_end_.resize(x_.size());
-    v.output_and_derivatives(t_, x_, u_, env_, y_, f_at_end_);
-    f_at_end_valid_ = true;
+    f_at_end_valid_ = v.output_with_derivatives(t_, x_, u_, env_, y_, f_at_end_);
   }
   check_outputs();
   const int h = v.output_index("y_g");

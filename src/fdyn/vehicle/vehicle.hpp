@@ -54,14 +54,14 @@ class Vehicle {
   virtual void derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& xdot) const = 0;
   //! y = h(t, x, u, env), sized outputs().size().
   virtual void output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const = 0;
-  //! output() and derivatives() at the same (t, x, u) in one call, with the same results as the two
-  //! calls (xdot of states().size(), as for derivatives()). A vehicle whose outputs come from the evaluation behind its
-  //! derivatives overrides this to evaluate once (the run loop asks for both at an output instant,
-  //! where the next integrator step starts).
-  virtual void output_and_derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y,
-                                      Vec& xdot) const {
+  //! output(), and xdot = derivatives() at the same (t, x, u) when it comes from the same evaluation
+  //! at no extra cost: returns true then (xdot of states().size(), as for derivatives()), false when
+  //! xdot was not computed. The run loop asks for it at an output instant, where the next integrator
+  //! step starts; the default computes the outputs alone.
+  virtual bool output_with_derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y,
+                                       Vec& /*xdot*/) const {
     output(t, x, u, env, y);
-    derivatives(t, x, u, env, xdot);
+    return false;
   }
   //! Like output(), but only the first cheap_output_count() entries of y are required to be
   //! current (the rest may be stale). For controllers that read no column beyond them

@@ -403,11 +403,12 @@ void TiltrotorVehicle::output(double t, const Vec& x, const Vec& u, const Enviro
   outputs_of(t, x, u, env, e, y);
 }
 
-void TiltrotorVehicle::output_and_derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y,
-                                              Vec& xdot) const {
+bool TiltrotorVehicle::output_with_derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y,
+                                               Vec& xdot) const {
   TiltrotorEval e;
   evaluate(t, x, u, env, e, xdot.data());
   outputs_of(t, x, u, env, e, y);
+  return true;
 }
 
 void TiltrotorVehicle::outputs_of(double t, const Vec& x, const Vec& u, const Environment& env, const TiltrotorEval& e,

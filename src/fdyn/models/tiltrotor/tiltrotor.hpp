@@ -116,9 +116,9 @@ class TiltrotorVehicle final : public Vehicle {
   Vec default_input() const override;
   void derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& xdot) const override;
   void output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const override;
-  //! One evaluation for both (the outputs come from the evaluation behind the derivatives).
-  void output_and_derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y,
-                              Vec& xdot) const override;
+  //! One evaluation for both (the outputs come from the evaluation behind the derivatives): true.
+  bool output_with_derivatives(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y,
+                               Vec& xdot) const override;
   //! The cheap columns (cheap_output_count) from the state, the inputs and the wind alone (no
   //! rotor/airframe evaluation).
   void standard_output(double t, const Vec& x, const Vec& u, const Environment& env, Vec& y) const override;
