@@ -42,16 +42,23 @@ double solve_glauert_inflow(double ct, double mu, double lambda_c, double guess)
     }
   }
   // Safeguarded Newton within [lo, hi] (g(lo) < 0 <= g(hi)), from the guess when it lies inside.
+  // Converged when the error left after a Newton step, about |g''| / (2 g') step^2 (quadratic
+  // convergence), is below kNewtonTolerance, or when the step or the bracket is below round-off.
+  constexpr double kNewtonTolerance = 1e-17;
   double x = (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
   for (int it = 0; it < 200; ++it) {
-    const double s = std::sqrt(mu * mu + (lambda_c + x) * (lambda_c + x));
+    const double u = lambda_c + x;
+    const double s = std::sqrt(mu * mu + u * u);
     const double gx = 2.0 * x * s - ct;
     if (gx < 0.0) lo = x; else hi = x;
-    const double dg = 2.0 * s + (s > 0.0 ? 2.0 * x * (lambda_c + x) / s : 0.0);
+    const double inv_s = s > 0.0 ? 1.0 / s : 0.0;
+    const double dg = 2.0 * s + 2.0 * x * u * inv_s;
     double xn = (dg > 0.0) ? x - gx / dg : 0.5 * (lo + hi);
     // Converged Newton step: accept it before the bracket test (a converged iterate sits on a bracket
-    // end, and rejecting it would restart bisection from the far end).
-    if (dg > 0.0 && std::abs(xn - x) <= 1e-15 * std::max(1.0, std::abs(x))) return xn;
+    // end, and rejecting it would restart bisection from the far end). g'' = (4 u + 2 x mu^2 / s^2) / s.
+    const double step = std::abs(xn - x);
+    const double d2g = (4.0 * u + 2.0 * x * mu * mu * inv_s * inv_s) * inv_s;
+    if (dg > 0.0 && step <= 1e-6 && std::abs(d2g) * step * step <= 2.0 * dg * kNewtonTolerance) return xn;
     if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
     if (std::abs(xn - x) <= 1e-15 * std::max(1.0, std::abs(x)) || hi - lo < 1e-16) return xn;
     x = xn;
