@@ -54,8 +54,14 @@ endforeach()
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   file(GLOB FDYN_AVX2_SOURCES ${PROJECT_SOURCE_DIR}/src/fdyn/*/*_avx2.cpp)
   set_source_files_properties(${FDYN_AVX2_SOURCES} PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  # The blade pass also for AVX-512 (files *_avx512.cpp), without fused multiply-add
+  # (-ffp-contract=off; the kernels call no fused intrinsic), so bit-identical as well. GCC 12's
+  # AVX-512 intrinsic headers trip -Wmaybe-uninitialized on their own placeholder operands.
+  file(GLOB FDYN_AVX512_SOURCES ${PROJECT_SOURCE_DIR}/src/fdyn/*/*_avx512.cpp)
+  set_source_files_properties(${FDYN_AVX512_SOURCES} PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
   foreach(layer ${FDYN_LAYERS})
-    target_compile_definitions(fdyn_${layer} PRIVATE FDYN_HAVE_AVX2_KERNELS)
+    target_compile_definitions(fdyn_${layer} PRIVATE FDYN_HAVE_AVX2_KERNELS FDYN_HAVE_AVX512_KERNELS)
   endforeach()
 endif()
 # The models' extra sub-commands register themselves with the command-line parser.

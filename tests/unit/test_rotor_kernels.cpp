@@ -1,7 +1,7 @@
-//! The SIMD blade-element kernels (rotor/blade_kernel.hpp): the baseline (two lanes) and the AVX2
-//! form (four lanes, chosen at run time) against a scalar reference written here, bit for bit, and
-//! whole rotor evaluations at both levels. Both levels run on this machine when it has AVX2 (the
-//! baseline is called directly, not through the CPU check).
+//! The SIMD blade-element kernels (rotor/blade_kernel.hpp): the baseline (two lanes), the AVX2 form
+//! (four lanes) and the AVX-512 blade pass (eight lanes), chosen at run time, against a scalar
+//! reference written here, bit for bit, and whole rotor evaluations at every level. The levels this
+//! machine has all run (the baseline is called directly, not through the CPU check).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,11 +24,13 @@ namespace {
 const std::string kData = std::string(FDYN_SOURCE_DIR) + "/data/";
 
 // The scalar element loop (the operations of RotorModel::blade_loads' reference loop, exact-angle
-// theory): atan2_fast, SectionLookup::eval, sums in element order.
+// theory): atan2_fast, SectionLookup::eval, sums in element order over the first (n + 1) / 2
+// elements and over the rest, then the two halves added.
 BladeSums scalar_reference(const ElementArrays& A, int n, const rotor_detail::SectionLookup& lk, const Airfoil& af,
                            const BladeKernelInput& in) {
-  BladeSums r{};
+  BladeSums h[2] = {};
   for (int k = 0; k < n; ++k) {
+    BladeSums& r = h[k < (n + 1) / 2 ? 0 : 1];
     const double vi = (in.l0 + in.grad * A.rbar[k]) * in.kind;
     const double UT = in.T0 + in.T1 * A.rho[k];
     const double UP = in.P0 + in.P1 * A.rho[k] + vi * in.cb;
@@ -49,7 +51,9 @@ BladeSums scalar_reference(const ElementArrays& A, int n, const rotor_detail::Se
     r.m_rt += A.r[k] * fn;
     r.q_shaft -= (in.e + A.rho[k] * in.cb) * ft;
   }
-  return r;
+  return BladeSums{h[0].ft + h[1].ft,         h[0].fn + h[1].fn,   h[0].fb + h[1].fb,
+                   h[0].m_flap + h[1].m_flap, h[0].m_lag + h[1].m_lag, h[0].m_rt + h[1].m_rt,
+                   h[0].q_shaft + h[1].q_shaft};
 }
 
 // A blade of n elements on 0.3..2.5 m (the padding repeats the last element with no chord); the
@@ -133,12 +137,16 @@ TEST(RotorKernels, KernelsAreBitIdenticalToTheScalarLoop) {
   EXPECT_EQ(compared_avx2, 3000);
 }
 
-// The blade pass of an individual-blade evaluation (all blades in one call, one per lane) against
-// the blades one at a time (blade_loads, the scalar flap equation, hub-load sums and acceleration
-// response): == for 1 to 8 blades, both senses of rotation, both levels, random states and hub
-// motion, with and without the acceleration response.
+// The blade pass of an individual-blade evaluation (all blades in one call, one per lane; with
+// AVX-512 each blade's two element halves side by side) against the blades one at a time
+// (blade_loads, the scalar flap equation, hub-load sums and acceleration response): == for 1 to 8
+// blades, an even and an odd number of elements, both senses of rotation, every level, random
+// states and hub motion, with and without the acceleration response.
 TEST(RotorKernels, BladePassIsBitIdenticalToBladeByBlade) {
   const RotorModel shipped = RotorModel::load(kData + "rotors/paper000_rotor.yaml");
+  if (rotor_detail::simd_level_available(SimdLevel::avx512)) {
+    EXPECT_NE(rotor_detail::blade_pass(SimdLevel::avx512), rotor_detail::blade_pass(SimdLevel::avx2));
+  }
   std::mt19937_64 g(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int compared = 0;
@@ -148,8 +156,9 @@ TEST(RotorKernels, BladePassIsBitIdenticalToBladeByBlade) {
       p.n_blades = blades;
       p.sense = sense;
       p.options.load_form = LoadForm::individual_blades;
+      p.options.n_radial = sense > 0 ? 10 : 7;
       const RotorModel m(p);
-      for (SimdLevel level : {SimdLevel::baseline, SimdLevel::avx2}) {
+      for (SimdLevel level : {SimdLevel::baseline, SimdLevel::avx2, SimdLevel::avx512}) {
         const RotorModel lanes = m.with_simd_level(level), one = lanes.with_blade_pass(false);
         for (int trial = 0; trial < 20; ++trial) {
           RotorInput in;
@@ -200,7 +209,7 @@ TEST(RotorKernels, BladePassIsBitIdenticalToBladeByBlade) {
         }
       }
     }
-  EXPECT_EQ(compared, 8 * 2 * 2 * 20 * 2);
+  EXPECT_EQ(compared, 8 * 2 * 3 * 20 * 2);
 }
 
 // A huge blade angle (beyond kWrapLimit: reduced by one remainder) gives the scalar reference's
@@ -240,7 +249,7 @@ TEST(RotorKernels, HugeAndNonFiniteAngles) {
   }
 }
 
-// The whole rotor at both levels: the same derivatives and hub loads (==), both load forms, with
+// The whole rotor at every level: the same derivatives and hub loads (==), both load forms, with
 // shaft motion and the hub acceleration response.
 TEST(RotorKernels, RotorEvaluationIsTheSameAtEveryLevel) {
   const RotorModel shipped = RotorModel::load(kData + "rotors/paper000_rotor.yaml");
@@ -250,8 +259,9 @@ TEST(RotorKernels, RotorEvaluationIsTheSameAtEveryLevel) {
     o.load_form = form;
     const RotorModel m = shipped.with_options(o);
     const RotorModel base = m.with_simd_level(SimdLevel::baseline);
-    const RotorModel wide = m.with_simd_level(SimdLevel::avx2);
     EXPECT_EQ(base.simd_level(), SimdLevel::baseline);
+    for (SimdLevel level : {SimdLevel::avx2, SimdLevel::avx512}) {
+    const RotorModel wide = m.with_simd_level(level);
     RotorInput in;
     in.omega = m.params().omega_nominal;
     in.collective = deg2rad(9.0);
@@ -283,6 +293,7 @@ TEST(RotorKernels, RotorEvaluationIsTheSameAtEveryLevel) {
       EXPECT_EQ(l0.torque, l1.torque);
       EXPECT_TRUE(a0.load() == a1.load());
       EXPECT_TRUE(a0.flap == a1.flap);
+    }
     }
   }
 }

@@ -10,7 +10,7 @@ void strip_kernel_baseline(const StripKernelInput& in, StripSums& out) { strip_k
 
 StripKernel strip_kernel(SimdLevel level) {
 #if defined(FDYN_HAVE_AVX2_KERNELS)
-  if (level == SimdLevel::avx2 && simd_level_available(level)) return &strip_kernel_avx2;
+  if (level != SimdLevel::baseline && simd_level_available(SimdLevel::avx2)) return &strip_kernel_avx2;  // also at avx512
 #endif
   (void)level;
   return &strip_kernel_baseline;

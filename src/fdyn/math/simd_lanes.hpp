@@ -18,7 +18,7 @@
 
 #include "fdyn/math/atan_table.hpp"
 
-#if defined(__AVX2__)
+#if defined(__AVX2__) || defined(__AVX512F__)
 #include <immintrin.h>
 #elif defined(__SSE2__)
 #include <emmintrin.h>
@@ -69,6 +69,49 @@ inline typename V<N>::d iota(double a) {
   for (int l = 0; l < N; ++l) v[l] = a + l;
   return v;
 }
+//! N lanes made of two halves: a in the lower N/2 lanes, b in the upper.
+template <int N>
+inline typename V<N>::d halves(double a, double b) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8)
+    return reinterpret_cast<typename V<N>::d>(_mm512_insertf64x4(_mm512_set1_pd(a), _mm256_set1_pd(b), 1));
+#endif
+  typename V<N>::d v;
+  for (int l = 0; l < N; ++l) v[l] = l < N / 2 ? a : b;
+  return v;
+}
+//! The N/2 lanes of v twice (lower and upper half).
+template <int N>
+inline typename V<N>::d twice(typename V<N / 2>::d v) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) {
+    const __m256d h = reinterpret_cast<__m256d>(v);
+    return reinterpret_cast<typename V<N>::d>(_mm512_insertf64x4(_mm512_castpd256_pd512(h), h, 1));
+  }
+#endif
+  typename V<N>::d w;
+  for (int l = 0; l < N / 2; ++l) w[l] = w[l + N / 2] = v[l];
+  return w;
+}
+//! The lower and the upper N/2 lanes of v.
+template <int N>
+inline typename V<N / 2>::d lower_half(typename V<N>::d v) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) return reinterpret_cast<typename V<N / 2>::d>(_mm512_castpd512_pd256(reinterpret_cast<__m512d>(v)));
+#endif
+  typename V<N / 2>::d h;
+  for (int l = 0; l < N / 2; ++l) h[l] = v[l];
+  return h;
+}
+template <int N>
+inline typename V<N / 2>::d upper_half(typename V<N>::d v) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) return reinterpret_cast<typename V<N / 2>::d>(_mm512_extractf64x4_pd(reinterpret_cast<__m512d>(v), 1));
+#endif
+  typename V<N / 2>::d h;
+  for (int l = 0; l < N / 2; ++l) h[l] = v[N / 2 + l];
+  return h;
+}
 template <int N>
 inline typename V<N>::m as_bits(typename V<N>::d v) {
   typename V<N>::m m;
@@ -85,6 +128,12 @@ inline typename V<N>::d as_double(typename V<N>::m m) {
 //! The lane's bits are copied either way, so a blend instruction gives the same result.
 template <int N>
 inline typename V<N>::d select(typename V<N>::m m, typename V<N>::d a, typename V<N>::d b) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8)
+    return reinterpret_cast<typename V<N>::d>(_mm512_mask_blend_pd(
+        _mm512_test_epi64_mask(reinterpret_cast<__m512i>(m), reinterpret_cast<__m512i>(m)),
+        reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(a)));
+#endif
 #if defined(__AVX2__)
   if constexpr (N == 4)
     return reinterpret_cast<typename V<N>::d>(_mm256_blendv_pd(reinterpret_cast<__m256d>(b), reinterpret_cast<__m256d>(a),
@@ -100,6 +149,9 @@ inline typename V<N>::d abs(typename V<N>::d v) {
 //! Whether any lane is true (m as for select: every lane all bits set or none).
 template <int N>
 inline bool any(typename V<N>::m m) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) return _mm512_test_epi64_mask(reinterpret_cast<__m512i>(m), reinterpret_cast<__m512i>(m)) != 0;
+#endif
 #if defined(__AVX2__)
   if constexpr (N == 4) return _mm256_movemask_pd(reinterpret_cast<__m256d>(m)) != 0;
 #endif
@@ -113,6 +165,9 @@ inline bool any(typename V<N>::m m) {
 //! Correctly rounded square root (the same as std::sqrt).
 template <int N>
 inline typename V<N>::d sqrt(typename V<N>::d v) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) return reinterpret_cast<typename V<N>::d>(_mm512_sqrt_pd(reinterpret_cast<__m512d>(v)));
+#endif
 #if defined(__AVX2__)
   if constexpr (N == 4) return reinterpret_cast<typename V<N>::d>(_mm256_sqrt_pd(reinterpret_cast<__m256d>(v)));
 #endif
@@ -128,6 +183,13 @@ inline typename V<N>::d sqrt(typename V<N>::d v) {
 //! conversion; callers clamp the index).
 template <int N>
 inline typename V<N>::d trunc_index(typename V<N>::d v, int* idx) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) {
+    const __m256i i = _mm512_cvttpd_epi32(reinterpret_cast<__m512d>(v));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(idx), i);
+    return reinterpret_cast<typename V<N>::d>(_mm512_cvtepi32_pd(i));
+  }
+#endif
 #if defined(__AVX2__)
   if constexpr (N == 4) {
     const __m128i i = _mm256_cvttpd_epi32(reinterpret_cast<__m256d>(v));
@@ -146,6 +208,11 @@ inline typename V<N>::d trunc_index(typename V<N>::d v, int* idx) {
 //! table[idx[l]] lane by lane.
 template <int N>
 inline typename V<N>::d gather(const double* table, const int* idx) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8)
+    return reinterpret_cast<typename V<N>::d>(
+        _mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), table, 8));
+#endif
 #if defined(__AVX2__)
   if constexpr (N == 4)
     return reinterpret_cast<typename V<N>::d>(_mm256_mask_i32gather_pd(
@@ -161,6 +228,24 @@ inline typename V<N>::d gather(const double* table, const int* idx) {
 //! (the same values as four gathers, read as one row per lane).
 template <int N>
 inline void gather_rows4(const double* table, const int* base, typename V<N>::d out[4]) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) {
+    // Two rows per register (lanes 0|2, 1|3, 4|6, 5|7 as 256-bit halves), interleaved pairwise:
+    // t0 = (R00 R10 | R02 R12 | R20 R30 | R22 R32), t2 the same of lanes 4..7 (Rlf: lane l, entry f);
+    // then the 128-bit pieces 0, 2 (entries 0, 1) or 1, 3 (entries 2, 3) of t0 and of t2.
+    auto pair = [&](int lo, int hi) {
+      return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(table + base[lo])), _mm256_loadu_pd(table + base[hi]), 1);
+    };
+    const __m512d r0 = pair(0, 2), r1 = pair(1, 3), r2 = pair(4, 6), r3 = pair(5, 7);
+    const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1), t2 = _mm512_unpacklo_pd(r2, r3),
+                  t3 = _mm512_unpackhi_pd(r2, r3);
+    out[0] = reinterpret_cast<typename V<N>::d>(_mm512_shuffle_f64x2(t0, t2, 0x88));
+    out[1] = reinterpret_cast<typename V<N>::d>(_mm512_shuffle_f64x2(t1, t3, 0x88));
+    out[2] = reinterpret_cast<typename V<N>::d>(_mm512_shuffle_f64x2(t0, t2, 0xdd));
+    out[3] = reinterpret_cast<typename V<N>::d>(_mm512_shuffle_f64x2(t1, t3, 0xdd));
+    return;
+  }
+#endif
 #if defined(__AVX2__)
   if constexpr (N == 4) {
     const __m256d r0 = _mm256_loadu_pd(table + base[0]), r1 = _mm256_loadu_pd(table + base[1]),
@@ -189,6 +274,21 @@ inline void gather_rows4(const double* table, const int* base, typename V<N>::d 
     for (int l = 0; l < N; ++l) out[f][l] = table[base[l] + f];
 }
 
+//! kAtanEighths[k[l]] lane by lane (k in 0..8): a gather, or with AVX-512 a permute of the first
+//! eight entries and a blend of the ninth (the same values).
+template <int N>
+inline typename V<N>::d atan_eighths(const int* k) {
+#if defined(__AVX512F__)
+  if constexpr (N == 8) {
+    const __m512i i = _mm512_cvtepi32_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(k)));
+    const __m512d first = _mm512_permutexvar_pd(i, _mm512_loadu_pd(kAtanEighths));
+    const __mmask8 last = _mm512_cmpeq_epi64_mask(i, _mm512_set1_epi64(8));
+    return reinterpret_cast<typename V<N>::d>(_mm512_mask_blend_pd(last, first, _mm512_set1_pd(kAtanEighths[8])));
+  }
+#endif
+  return gather<N>(kAtanEighths, k);
+}
+
 //! atan2 of each lane with exactly the operations of fdyn::atan2_fast (math/fast_trig.hpp), so the
 //! result is bit-identical to it (unit test).
 template <int N>
@@ -209,7 +309,7 @@ inline typename V<N>::d atan2_fast(typename V<N>::d y, typename V<N>::d x) {
   const vd w = zp * zp, w2 = w * w;
   const vd poly =
       (1.0 - w * (1.0 / 3.0)) + w2 * ((1.0 / 5.0 - w * (1.0 / 7.0)) + w2 * (1.0 / 9.0 - w * (1.0 / 11.0)));
-  vd a = gather<N>(kAtanEighths, k) + zp * poly;
+  vd a = atan_eighths<N>(k) + zp * poly;
   a = select<N>(swap, 0.5 * std::numbers::pi - a, a);
   a = select<N>(x < 0.0, std::numbers::pi - a, a);
   a = select<N>(y < 0.0, -a, a);

@@ -17,8 +17,11 @@ void blade_pass_baseline(const ElementArrays& el, int n_el, const double* grid, 
 }
 
 BladePass blade_pass(SimdLevel level) {
+#if defined(FDYN_HAVE_AVX512_KERNELS)
+  if (level == SimdLevel::avx512 && simd_level_available(level)) return &blade_pass_avx512;
+#endif
 #if defined(FDYN_HAVE_AVX2_KERNELS)
-  if (level == SimdLevel::avx2 && simd_level_available(level)) return &blade_pass_avx2;
+  if (level != SimdLevel::baseline && simd_level_available(SimdLevel::avx2)) return &blade_pass_avx2;
 #endif
   (void)level;
   return &blade_pass_baseline;
@@ -26,7 +29,7 @@ BladePass blade_pass(SimdLevel level) {
 
 BladeKernel blade_kernel(SimdLevel level) {
 #if defined(FDYN_HAVE_AVX2_KERNELS)
-  if (level == SimdLevel::avx2 && simd_level_available(level)) return &blade_kernel_avx2;
+  if (level != SimdLevel::baseline && simd_level_available(SimdLevel::avx2)) return &blade_kernel_avx2;
 #endif
   (void)level;
   return &blade_kernel_baseline;

@@ -33,6 +33,13 @@ inline constexpr int kGridCells = 1440;  //!< 360 deg / 0.25 deg
 //! std::remainder in one step instead of looping; a non-finite angle gives NaN.
 inline constexpr double kWrapLimit = 64.0 * std::numbers::pi;
 
+//! The blade sums add the first element_half(n) elements and the others separately, each in element
+//! order, then the two halves (so that a kernel may run both halves side by side in its lanes).
+//! Internal linkage, as everything the kernels' translation units share.
+namespace {
+constexpr int element_half(int n_el) { return (n_el + 1) / 2; }
+}  // namespace
+
 //! One blade's terms that do not depend on the element (see RotorModel::blade_loads).
 struct BladeKernelInput {
   double T0, T1;    //!< [m/s, 1/s] tangential velocity U_T = T0 + T1 rho
@@ -107,6 +114,10 @@ void blade_pass_baseline(const ElementArrays& el, int n_el, const double* grid, 
                          const BladePassBlades& blades, int n_blades, BladePassOut& out);
 void blade_pass_avx2(const ElementArrays& el, int n_el, const double* grid, const BladePassRotor& rotor,
                      const BladePassBlades& blades, int n_blades, BladePassOut& out);
+//! Only call when simd_level_available(SimdLevel::avx512): the elements of each blade's two halves in
+//! eight lanes (four blades at a time).
+void blade_pass_avx512(const ElementArrays& el, int n_el, const double* grid, const BladePassRotor& rotor,
+                       const BladePassBlades& blades, int n_blades, BladePassOut& out);
 
 using fdyn::SimdLevel;
 using fdyn::simd_level_available;

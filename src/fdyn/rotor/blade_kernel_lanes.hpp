@@ -102,15 +102,26 @@ inline void blade_kernel_lanes(const ElementArrays& A, int n_el, const double* g
     sl::store<N>(t_mr + k, t.m_rt);
     sl::store<N>(t_q + k, t.q_shaft);
   }
-  for (int k = 0; k < n_el; ++k) {  // in element order: the sums of the scalar loop
-    r.fn += t_fn[k];
-    r.ft += t_ft[k];
-    if constexpr (kRadialDrag) r.fb += t_fb[k];
-    r.m_flap += t_mf[k];
-    r.m_lag += t_ml[k];
-    r.m_rt += t_mr[k];
-    r.q_shaft -= t_q[k];
+  // The sums of the scalar loop: each half of the elements in element order, then the two halves.
+  BladeSums h[2] = {};
+  const int n0 = element_half(n_el);
+  for (int k = 0; k < n_el; ++k) {
+    BladeSums& a = h[k < n0 ? 0 : 1];
+    a.fn += t_fn[k];
+    a.ft += t_ft[k];
+    if constexpr (kRadialDrag) a.fb += t_fb[k];
+    a.m_flap += t_mf[k];
+    a.m_lag += t_ml[k];
+    a.m_rt += t_mr[k];
+    a.q_shaft -= t_q[k];
   }
+  r.fn += h[0].fn + h[1].fn;
+  r.ft += h[0].ft + h[1].ft;
+  if constexpr (kRadialDrag) r.fb += h[0].fb + h[1].fb;
+  r.m_flap += h[0].m_flap + h[1].m_flap;
+  r.m_lag += h[0].m_lag + h[1].m_lag;
+  r.m_rt += h[0].m_rt + h[1].m_rt;
+  r.q_shaft += h[0].q_shaft + h[1].q_shaft;
 }
 
 //! One blade per lane: the kernel inputs of blade_kernel_lanes that differ between blades.
@@ -119,14 +130,14 @@ struct LaneBlades {
   typename simd_lanes::V<N>::d T0, T1, P0, P1, R0, theta_b, cb, sb, grad;
 };
 
-//! The elements of N blades, one per lane, element by element (the element constants shared by the
-//! lanes), each lane summing in element order: per lane the operations of blade_kernel_lanes.
+//! The elements k0..k1-1 of N blades, one per lane, element by element (the element constants
+//! shared by the lanes), each lane summing in element order.
 template <int N, bool kRadialDrag>
-inline ElementTerms<N> lane_element_sums(const ElementArrays& A, int n_el, const double* grid, const LaneBlades<N>& b,
-                                         double e, double l0, double kind, double rho_air) {
+inline ElementTerms<N> lane_element_sums(const ElementArrays& A, int k0, int k1, const double* grid,
+                                         const LaneBlades<N>& b, double e, double l0, double kind, double rho_air) {
   const typename simd_lanes::V<N>::d zero = simd_lanes::splat<N>(0.0);
   ElementTerms<N> r{zero, zero, zero, zero, zero, zero, zero};
-  for (int k = 0; k < n_el; ++k) {
+  for (int k = k0; k < k1; ++k) {
     const ElementTerms<N> t =
         element_terms<N, kRadialDrag>(grid, A.rho[k], A.rbar[k], A.half_c_w[k], A.twist[k], A.r[k], b.T0, b.T1, b.P0,
                                       b.P1, b.R0, b.theta_b, b.cb, b.sb, b.grad, e, l0, kind, rho_air);
@@ -141,10 +152,62 @@ inline ElementTerms<N> lane_element_sums(const ElementArrays& A, int n_el, const
   return r;
 }
 
+template <int N>
+inline ElementTerms<N> add_terms(const ElementTerms<N>& a, const ElementTerms<N>& b) {
+  return {a.fn + b.fn, a.ft + b.ft, a.fb + b.fb, a.m_flap + b.m_flap, a.m_lag + b.m_lag, a.m_rt + b.m_rt,
+          a.q_shaft + b.q_shaft};
+}
+
+//! The blade sums of N blades, one per lane: per lane the operations of blade_kernel_lanes (each
+//! half of the elements in element order, then half 0 + half 1).
+template <int N, bool kRadialDrag>
+inline ElementTerms<N> blade_element_sums(const ElementArrays& A, int n_el, const double* grid, const LaneBlades<N>& b,
+                                          double e, double l0, double kind, double rho_air) {
+  const int n0 = element_half(n_el);
+  return add_terms<N>(lane_element_sums<N, kRadialDrag>(A, 0, n0, grid, b, e, l0, kind, rho_air),
+                      lane_element_sums<N, kRadialDrag>(A, n0, n_el, grid, b, e, l0, kind, rho_air));
+}
+
+//! The same for N blades with 2N lanes: the lower N lanes take the first half of the elements, the
+//! upper N lanes the same blades' second half (the padding element after an odd count adds zero
+//! terms: zero chord), so each step evaluates an element of both halves; then the halves are added.
+template <int N, bool kRadialDrag>
+inline ElementTerms<N> blade_element_sums_paired(const ElementArrays& A, int n_el, const double* grid,
+                                                 const LaneBlades<N>& b, double e, double l0, double kind,
+                                                 double rho_air) {
+  namespace sl = simd_lanes;
+  constexpr int W = 2 * N;
+  using vw = typename sl::V<W>::d;
+  const int n0 = element_half(n_el);
+  LaneBlades<W> w;
+  w.T0 = sl::twice<W>(b.T0), w.T1 = sl::twice<W>(b.T1), w.P0 = sl::twice<W>(b.P0), w.P1 = sl::twice<W>(b.P1);
+  w.R0 = sl::twice<W>(b.R0), w.theta_b = sl::twice<W>(b.theta_b), w.cb = sl::twice<W>(b.cb);
+  w.sb = sl::twice<W>(b.sb), w.grad = sl::twice<W>(b.grad);
+  const vw zero = sl::splat<W>(0.0);
+  ElementTerms<W> r{zero, zero, zero, zero, zero, zero, zero};
+  for (int k = 0; k < n0; ++k) {
+    const int k1 = n0 + k;  // <= n_el: at most the padding element
+    const ElementTerms<W> t = element_terms<W, kRadialDrag>(
+        grid, sl::halves<W>(A.rho[k], A.rho[k1]), sl::halves<W>(A.rbar[k], A.rbar[k1]),
+        sl::halves<W>(A.half_c_w[k], A.half_c_w[k1]), sl::halves<W>(A.twist[k], A.twist[k1]),
+        sl::halves<W>(A.r[k], A.r[k1]), w.T0, w.T1, w.P0, w.P1, w.R0, w.theta_b, w.cb, w.sb, w.grad, e, l0, kind,
+        rho_air);
+    r.fn = r.fn + t.fn;
+    r.ft = r.ft + t.ft;
+    if constexpr (kRadialDrag) r.fb = r.fb + t.fb;
+    r.m_flap = r.m_flap + t.m_flap;
+    r.m_lag = r.m_lag + t.m_lag;
+    r.m_rt = r.m_rt + t.m_rt;
+    r.q_shaft = r.q_shaft - t.q_shaft;
+  }
+  auto join = [](vw v) { return sl::lower_half<W>(v) + sl::upper_half<W>(v); };
+  return {join(r.fn), join(r.ft), join(r.fb), join(r.m_flap), join(r.m_lag), join(r.m_rt), join(r.q_shaft)};
+}
+
 //! The blade pass (blade_kernel.hpp BladePass), lanes of N blades. Each line repeats the scalar
 //! expression of RotorModel::blade_input, evaluate (flap equation, hub-load terms) or accel_blade
 //! with the rotor's terms precomputed as there.
-template <int N, bool kRadialDrag, bool kAccel>
+template <int N, bool kRadialDrag, bool kAccel, bool kPaired = false>
 inline void blade_pass_lanes(const ElementArrays& A, int n_el, const double* grid, const BladePassRotor& R,
                              const BladePassBlades& B, int n_blades, BladePassOut& out) {
   namespace sl = simd_lanes;
@@ -167,7 +230,11 @@ inline void blade_pass_lanes(const ElementArrays& A, int n_el, const double* gri
     lb.cb = cb;
     lb.sb = sb;
     lb.grad = R.lc * cp + R.ls * sp;
-    const ElementTerms<N> br = lane_element_sums<N, kRadialDrag>(A, n_el, grid, lb, R.e, R.l0, R.kind, R.rho_air);
+    ElementTerms<N> br;
+    if constexpr (kPaired)
+      br = blade_element_sums_paired<N, kRadialDrag>(A, n_el, grid, lb, R.e, R.l0, R.kind, R.rho_air);
+    else
+      br = blade_element_sums<N, kRadialDrag>(A, n_el, grid, lb, R.e, R.l0, R.kind, R.rho_air);
     // Flap acceleration (evaluate's flap_accel).
     const vd G = R.neg_wd_sx * sp - R.wd_z * cp + (R.neg_w2_sx * cp + R.w2_z * sp);
     const vd f_n = (R.fx * cp - R.s_fz * sp) * sb + R.fy * cb;
@@ -216,15 +283,16 @@ inline void blade_pass_lanes(const ElementArrays& A, int n_el, const double* gri
   }
 }
 
-template <int N>
+//! kPaired: the elements in 2N lanes (blade_element_sums_paired), the rest in N.
+template <int N, bool kPaired = false>
 inline void blade_pass_dispatch(const ElementArrays& A, int n_el, const double* grid, const BladePassRotor& R,
                                 const BladePassBlades& B, int n_blades, BladePassOut& out) {
   if (R.radial_drag) {
-    if (R.accel) blade_pass_lanes<N, true, true>(A, n_el, grid, R, B, n_blades, out);
-    else blade_pass_lanes<N, true, false>(A, n_el, grid, R, B, n_blades, out);
+    if (R.accel) blade_pass_lanes<N, true, true, kPaired>(A, n_el, grid, R, B, n_blades, out);
+    else blade_pass_lanes<N, true, false, kPaired>(A, n_el, grid, R, B, n_blades, out);
   } else {
-    if (R.accel) blade_pass_lanes<N, false, true>(A, n_el, grid, R, B, n_blades, out);
-    else blade_pass_lanes<N, false, false>(A, n_el, grid, R, B, n_blades, out);
+    if (R.accel) blade_pass_lanes<N, false, true, kPaired>(A, n_el, grid, R, B, n_blades, out);
+    else blade_pass_lanes<N, false, false, kPaired>(A, n_el, grid, R, B, n_blades, out);
   }
 }
 

@@ -104,10 +104,15 @@ void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double b
       a_small[k] = sm;
       a_al[k] = theta_b + el.twist - (sm ? UP / UT : rotor_detail::atan2_fast(UP, UT));
     }
+    // The sums: each half of the elements (rotor_detail::element_half) in element order, then the
+    // two halves, as the kernels add them.
+    BladeResult h[2] = {};
+    const int n0 = rotor_detail::element_half(n_el_);
     for (int k = 0; k < n_el_; ++k) {
       const double U = a_u[k];
       if (U == 0.0) continue;
       const Element& el = el_[k];
+      BladeResult& r = h[k < n0 ? 0 : 1];
       const double UT = a_ut[k], UP = a_up[k];
       double fn, ft, cl, cd;
       tab.eval(af, a_al[k], U * inv_a, cl, cd);
@@ -129,6 +134,13 @@ void RotorModel::blade_loads(const RotorInput& in, const BladeTrig& tr, double b
       r.m_rt += el.r * fn;
       r.q_shaft -= (e + el.rho * cb) * ft;
     }
+    r.fn = h[0].fn + h[1].fn;
+    r.ft = h[0].ft + h[1].ft;
+    if (kRadialDrag) r.fb = h[0].fb + h[1].fb;
+    r.m_flap = h[0].m_flap + h[1].m_flap;
+    r.m_lag = h[0].m_lag + h[1].m_lag;
+    r.m_rt = h[0].m_rt + h[1].m_rt;
+    r.q_shaft = h[0].q_shaft + h[1].q_shaft;
   };
   using T = std::true_type;
   using F = std::false_type;
