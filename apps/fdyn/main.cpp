@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "fdyn/io/config.hpp"
 #include "fdyn/io/errors.hpp"
+#include "fdyn/math/simd_level.hpp"
 #include "fdyn/models/registry.hpp"
 #include "run_output.hpp"
 
@@ -14,7 +15,9 @@ int main(int argc, char** argv) {
   CLI::App app{"fdyn - flight dynamics toolkit (tiltrotor, high-angle-of-attack, generic rigid body)\n"
                "Axes: GOST 20058 (body X forward, Y up, Z right); SI inside, degrees in files and outputs.",
                "fdyn"};
-  app.set_version_flag("--version", std::string("fdyn ") + FDYN_VERSION);
+  // The version and the instruction-set level the kernels run at here (FDYN_SIMD caps it).
+  app.set_version_flag("--version", std::string("fdyn ") + FDYN_VERSION + " (kernels: " +
+                                        fdyn::to_string(fdyn::best_simd_level()) + ")");
   app.require_subcommand(1);
   Action action;
   for (Registrar r : {&register_run, &register_batch, &register_montecarlo, &register_rotor, &register_trim, &register_results, &register_compare}) r(app, action);

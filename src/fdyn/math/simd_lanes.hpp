@@ -1,13 +1,13 @@
 #pragma once
 //! Double vectors of N lanes (N = 2, 4, 8) for kernels that are compiled once per instruction set:
-//! the baseline (SSE2 on x86-64) in an ordinary translation unit and a wider one (AVX2) in a
-//! translation unit of its own compiled with the target flag and chosen at run time
+//! the baseline (SSE2 on x86-64) in an ordinary translation unit and wider ones (AVX2, AVX-512) in
+//! translation units of their own compiled with the target flag and chosen at run time
 //! (rotor/blade_kernel.hpp). Everything here has internal linkage (an unnamed namespace), so the
 //! copies compiled for different instruction sets never meet in the linker (an inline function of
 //! external linkage compiled with -mavx2 could otherwise replace the baseline copy everywhere).
 //!
 //! Every operation is the IEEE operation of the scalar code lane by lane: no fused multiply-add
-//! (ISO C++ mode and -ffp-contract=off; the wide translation unit is built without -mfma), correctly
+//! (ISO C++ mode and -ffp-contract=off; no fused intrinsic is called), correctly
 //! rounded sqrt and division, and the integer conversions truncate like static_cast<int>. A kernel
 //! that repeats the scalar operations in the same order is therefore bit-identical to the scalar
 //! code (unit tests). Pure functions, no state.

@@ -1,13 +1,14 @@
 #pragma once
 //! The blade-element kernel of the rotor (RotorModel::blade_loads, exact-angle theory with the
 //! airfoil's 0.25-deg grid): the elements of one blade, several per SIMD vector, and the seven blade
-//! sums in element order; or the blade pass of an individual-blade rotor evaluation, one blade per
-//! lane (no sums across lanes). Compiled twice: two lanes with the baseline instruction set
-//! (blade_kernel.cpp) and four lanes with AVX2 (blade_kernel_avx2.cpp, its own compiler flag), the
-//! wider one chosen at run time when the CPU has it. Both repeat the scalar operations in the
-//! scalar order and sum in element order, so they are bit-identical (unit test). Plain data only
-//! here: the AVX2 translation unit includes nothing that could give it an inline function of
-//! external linkage.
+//! sums (element_half below); or the blade pass of an individual-blade rotor evaluation, one blade per
+//! lane (no sums across blades). Compiled for the baseline instruction set (two lanes,
+//! blade_kernel.cpp), for AVX2 (four lanes, blade_kernel_avx2.cpp) and, the blade pass only, for
+//! AVX-512 (each blade's two element halves in eight lanes, blade_kernel_avx512.cpp), each file with
+//! its own compiler flag; the widest form the CPU has is chosen at run time. All repeat the scalar
+//! operations in the scalar order, so they are bit-identical (unit tests). Plain data only here:
+//! the wide translation units include nothing that could give them an inline function of external
+//! linkage.
 #include <numbers>
 
 #include "fdyn/math/simd_level.hpp"
