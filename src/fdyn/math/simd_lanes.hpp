@@ -128,12 +128,6 @@ inline typename V<N>::d as_double(typename V<N>::m m) {
 //! The lane's bits are copied either way, so a blend instruction gives the same result.
 template <int N>
 inline typename V<N>::d select(typename V<N>::m m, typename V<N>::d a, typename V<N>::d b) {
-#if defined(__AVX512F__)
-  if constexpr (N == 8)
-    return reinterpret_cast<typename V<N>::d>(_mm512_mask_blend_pd(
-        _mm512_test_epi64_mask(reinterpret_cast<__m512i>(m), reinterpret_cast<__m512i>(m)),
-        reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(a)));
-#endif
 #if defined(__AVX2__)
   if constexpr (N == 4)
     return reinterpret_cast<typename V<N>::d>(_mm256_blendv_pd(reinterpret_cast<__m256d>(b), reinterpret_cast<__m256d>(a),

@@ -42,23 +42,27 @@ double solve_glauert_inflow(double ct, double mu, double lambda_c, double guess)
     }
   }
   // Safeguarded Newton within [lo, hi] (g(lo) < 0 <= g(hi)), from the guess when it lies inside.
-  // Converged when the error left after a Newton step, about |g''| / (2 g') step^2 (quadratic
+  // With u = lc + x, s^2 = mu^2 + u^2 and h = s^2 + x u: g' = 2 h / s, g'' = (4 u s^2 + 2 x mu^2) / s^3,
+  // so the step g / g' = g s / (2 h) takes one division. Converged when the error left after the
+  // step, about |g''| / (2 g') step^2 = |4 u s^2 + 2 x mu^2| step^2 / (4 s^2 h) (quadratic
   // convergence), is below kNewtonTolerance, or when the step or the bracket is below round-off.
   constexpr double kNewtonTolerance = 1e-17;
   double x = (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
   for (int it = 0; it < 200; ++it) {
     const double u = lambda_c + x;
-    const double s = std::sqrt(mu * mu + u * u);
+    const double s2 = mu * mu + u * u;
+    const double s = std::sqrt(s2);
     const double gx = 2.0 * x * s - ct;
     if (gx < 0.0) lo = x; else hi = x;
-    const double inv_s = s > 0.0 ? 1.0 / s : 0.0;
-    const double dg = 2.0 * s + 2.0 * x * u * inv_s;
-    double xn = (dg > 0.0) ? x - gx / dg : 0.5 * (lo + hi);
+    const double h = s2 + x * u;
+    const bool newton = s > 0.0 && h > 0.0;  // g' > 0
+    double xn = newton ? x - gx * s / (2.0 * h) : 0.5 * (lo + hi);
     // Converged Newton step: accept it before the bracket test (a converged iterate sits on a bracket
-    // end, and rejecting it would restart bisection from the far end). g'' = (4 u + 2 x mu^2 / s^2) / s.
+    // end, and rejecting it would restart bisection from the far end).
     const double step = std::abs(xn - x);
-    const double d2g = (4.0 * u + 2.0 * x * mu * mu * inv_s * inv_s) * inv_s;
-    if (dg > 0.0 && step <= 1e-6 && std::abs(d2g) * step * step <= 2.0 * dg * kNewtonTolerance) return xn;
+    if (newton && step <= 1e-6 &&
+        std::abs(4.0 * u * s2 + 2.0 * x * mu * mu) * step * step <= 4.0 * s2 * h * kNewtonTolerance)
+      return xn;
     if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
     if (std::abs(xn - x) <= 1e-15 * std::max(1.0, std::abs(x)) || hi - lo < 1e-16) return xn;
     x = xn;
