@@ -86,7 +86,7 @@ inline typename V<N>::d twice(typename V<N / 2>::d v) {
 #if defined(__AVX512F__)
   if constexpr (N == 8) {
     const __m256d h = reinterpret_cast<__m256d>(v);
-    return reinterpret_cast<typename V<N>::d>(_mm512_insertf64x4(_mm512_castpd256_pd512(h), h, 1));
+    return reinterpret_cast<typename V<N>::d>(_mm512_broadcast_f64x4(h));
   }
 #endif
   typename V<N>::d w;
@@ -228,7 +228,7 @@ inline void gather_rows4(const double* table, const int* base, typename V<N>::d 
     // t0 = (R00 R10 | R02 R12 | R20 R30 | R22 R32), t2 the same of lanes 4..7 (Rlf: lane l, entry f);
     // then the 128-bit pieces 0, 2 (entries 0, 1) or 1, 3 (entries 2, 3) of t0 and of t2.
     auto pair = [&](int lo, int hi) {
-      return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(table + base[lo])), _mm256_loadu_pd(table + base[hi]), 1);
+      return _mm512_insertf64x4(_mm512_zextpd256_pd512(_mm256_loadu_pd(table + base[lo])), _mm256_loadu_pd(table + base[hi]), 1);
     };
     const __m512d r0 = pair(0, 2), r1 = pair(1, 3), r2 = pair(4, 6), r3 = pair(5, 7);
     const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1), t2 = _mm512_unpacklo_pd(r2, r3),
