@@ -19,6 +19,14 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # fdyn never reads errno after a math call: without errno, sqrt is the bare instruction (same
 # correctly rounded result, no hidden library call; measured: -1 % instructions in the blade-element loop).
 add_compile_options(-fno-math-errno)
+# GCC on x86-64 zeroes a value-initialised struct or array of known size with `rep stosq` by
+# default; for the few hundred bytes of the per-evaluation work structs (rotor states and inputs,
+# strip-kernel inputs, the 6x6 coupling matrices) its start-up costs more than the stores. Up to
+# 512 bytes the zeroing is inlined as a loop of 16-byte stores, beyond that it calls memset
+# (measured: the five tiltrotor cases 6 % faster, the same results bit for bit; docs/benchmarks.md).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  add_compile_options(-mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
+endif()
 # GCC 12 reports false -Wrestrict positives inside libstdc++ string code (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
