@@ -64,8 +64,13 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
   }
   const double n_strips = in.strips;
   const double* T = in.table;
+  // Two passes over the strips (as the scalar element loop of the rotor): (1) each strip's flow and
+  // angle, (2) its solution, forces and moments. The long sqrt/atan2 chains of several strips then
+  // overlap instead of each waiting for the previous strip's table lookup and sums.
+  constexpr int kVectors = kStripArrayLength / N;
+  vd s_u[kVectors], s_wn[kVectors], s_V2[kVectors], s_alpha[kVectors], s_wash[kVectors];
   for (int i = 0; i < in.strips; i += N) {
-    const int g = (i / N) % G;
+    const int v = i / N;
     // The strip's flow: velocity relative to the air, rotor wash, in-plane speed, geometric angle.
     const vd px = sl::load<N>(A.x + i), py = sl::load<N>(A.y + i), pz = sl::load<N>(A.z + i);
     const vd ax = px - in.cg[0], ay = py - in.cg[1], az = pz - in.cg[2];  // pos - cg
@@ -86,7 +91,6 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
     }
     const vd u = (vx * in.xs[0] + vy * in.xs[1]) + vz * in.xs[2];
     const vd wn = (vx * in.ys[0] + vy * in.ys[1]) + vz * in.ys[2];
-    const vd V2 = u * u + wn * wn;
     vd alpha = sl::atan2_fast<N>(-wn, u) + in.alpha_shift;
     for (int c = 0; c < in.n_controls; ++c) {
       if (!(in.active_controls >> c & 1u)) continue;
@@ -94,6 +98,19 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
       std::memcpy(&covered, A.control_mask[c] + i, sizeof covered);
       alpha = sl::select<N>(covered, alpha + in.control_angle[c] * sl::load<N>(A.control_factor[c] + i), alpha);
     }
+    s_u[v] = u;
+    s_wn[v] = wn;
+    s_V2[v] = u * u + wn * wn;
+    s_alpha[v] = alpha;
+    s_wash[v] = wash_w;
+  }
+  for (int i = 0; i < in.strips; i += N) {
+    const int v = i / N;
+    const int g = v % G;
+    const vd px = sl::load<N>(A.x + i), py = sl::load<N>(A.y + i), pz = sl::load<N>(A.z + i);
+    const vd ax = px - in.cg[0], ay = py - in.cg[1], az = pz - in.cg[2];  // pos - cg
+    const vd u = s_u[v], wn = s_wn[v], V2 = s_V2[v], wash_w = s_wash[v];
+    vd alpha = s_alpha[v];
     const vd V = sl::sqrt<N>(V2);
     // The strip solution (table), forces and moments.
     alpha = vwrap_pi<N>(alpha);
