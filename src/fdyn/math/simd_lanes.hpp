@@ -69,48 +69,37 @@ inline typename V<N>::d iota(double a) {
   for (int l = 0; l < N; ++l) v[l] = a + l;
   return v;
 }
-//! N lanes made of two halves: a in the lower N/2 lanes, b in the upper.
+//! N lanes made of two halves: a in the lower N/2 lanes, b in the upper (N = 4, 8).
 template <int N>
 inline typename V<N>::d halves(double a, double b) {
+  static_assert(N == 4 || N == 8);
 #if defined(__AVX512F__)
   if constexpr (N == 8)
     return reinterpret_cast<typename V<N>::d>(_mm512_insertf64x4(_mm512_set1_pd(a), _mm256_set1_pd(b), 1));
 #endif
-  typename V<N>::d v;
-  for (int l = 0; l < N; ++l) v[l] = l < N / 2 ? a : b;
-  return v;
+  const typename V<N / 2>::d lo = splat<N / 2>(a), hi = splat<N / 2>(b);
+  if constexpr (N == 8) return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+  else return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
 }
-//! The N/2 lanes of v twice (lower and upper half).
+//! The N/2 lanes of v twice (lower and upper half; N = 4, 8).
 template <int N>
 inline typename V<N>::d twice(typename V<N / 2>::d v) {
-#if defined(__AVX512F__)
-  if constexpr (N == 8) {
-    const __m256d h = reinterpret_cast<__m256d>(v);
-    return reinterpret_cast<typename V<N>::d>(_mm512_broadcast_f64x4(h));
-  }
-#endif
-  typename V<N>::d w;
-  for (int l = 0; l < N / 2; ++l) w[l] = w[l + N / 2] = v[l];
-  return w;
+  static_assert(N == 4 || N == 8);
+  if constexpr (N == 8) return __builtin_shufflevector(v, v, 0, 1, 2, 3, 0, 1, 2, 3);
+  else return __builtin_shufflevector(v, v, 0, 1, 0, 1);
 }
-//! The lower and the upper N/2 lanes of v.
+//! The lower and the upper N/2 lanes of v (N = 4, 8).
 template <int N>
 inline typename V<N / 2>::d lower_half(typename V<N>::d v) {
-#if defined(__AVX512F__)
-  if constexpr (N == 8) return reinterpret_cast<typename V<N / 2>::d>(_mm512_castpd512_pd256(reinterpret_cast<__m512d>(v)));
-#endif
-  typename V<N / 2>::d h;
-  for (int l = 0; l < N / 2; ++l) h[l] = v[l];
-  return h;
+  static_assert(N == 4 || N == 8);
+  if constexpr (N == 8) return __builtin_shufflevector(v, v, 0, 1, 2, 3);
+  else return __builtin_shufflevector(v, v, 0, 1);
 }
 template <int N>
 inline typename V<N / 2>::d upper_half(typename V<N>::d v) {
-#if defined(__AVX512F__)
-  if constexpr (N == 8) return reinterpret_cast<typename V<N / 2>::d>(_mm512_extractf64x4_pd(reinterpret_cast<__m512d>(v), 1));
-#endif
-  typename V<N / 2>::d h;
-  for (int l = 0; l < N / 2; ++l) h[l] = v[N / 2 + l];
-  return h;
+  static_assert(N == 4 || N == 8);
+  if constexpr (N == 8) return __builtin_shufflevector(v, v, 4, 5, 6, 7);
+  else return __builtin_shufflevector(v, v, 2, 3);
 }
 template <int N>
 inline typename V<N>::m as_bits(typename V<N>::d v) {

@@ -50,26 +50,42 @@ struct ElementTerms {
   typename simd_lanes::V<N>::d fn, ft, fb, m_flap, m_lag, m_rt, q_shaft;
 };
 
-//! One element's terms, lane by lane, the operations of the scalar element loop. Either the element
-//! or the blade differs between the lanes: E (the element's constants) and B (the blade's terms)
-//! are each a vector or a double, and every lane gets the same IEEE operations either way.
-template <int N, bool kRadialDrag, class E, class B>
-inline ElementTerms<N> element_terms(const double* grid, E rho, E rbar, E hcw, E twist, E r, B T0, B T1, B P0, B P1,
-                                     B R0, B theta_b, B cb, B sb, B grad, double e, double l0, double kind,
-                                     double rho_air) {
+//! An element's flow, lane by lane: induced velocity, the velocities U_T, U_P and U (0 where the
+//! element is skipped) and the angle of attack.
+template <int N>
+struct ElementFlow {
+  typename simd_lanes::V<N>::d vi, UT, UP, U, al;
+  typename simd_lanes::V<N>::m skip;
+};
+
+//! The first half of element_terms: the flow (the operations of the scalar element loop's first pass).
+template <int N, class E, class B>
+inline ElementFlow<N> element_flow(E rho, E rbar, E twist, B T0, B T1, B P0, B P1, B theta_b, B cb, B grad, double l0,
+                                   double kind) {
   namespace sl = simd_lanes;
   using vd = typename sl::V<N>::d;
-  using vm = typename sl::V<N>::m;
+  ElementFlow<N> f;
+  f.vi = (l0 + grad * rbar) * kind;
+  f.UT = T0 + T1 * rho;
+  f.UP = P0 + P1 * rho + f.vi * cb;
+  const vd U2 = f.UT * f.UT + f.UP * f.UP;
+  f.skip = U2 < 1e-12;  // U = 0: element skipped
+  f.U = sl::select<N>(f.skip, sl::splat<N>(0.0), sl::sqrt<N>(U2));
+  f.al = theta_b + twist - sl::atan2_fast<N>(f.UP, f.UT);
+  return f;
+}
+
+//! The second half: the section lookup and the element's terms of the sums.
+template <int N, bool kRadialDrag, class E, class B>
+inline ElementTerms<N> element_loads(const double* grid, const ElementFlow<N>& f, E rho, E hcw, E r, B R0, B cb, B sb,
+                                     double e, double rho_air) {
+  namespace sl = simd_lanes;
+  using vd = typename sl::V<N>::d;
   const vd zero = sl::splat<N>(0.0);
-  const vd vi = (l0 + grad * rbar) * kind;
-  const vd UT = T0 + T1 * rho;
-  const vd UP = P0 + P1 * rho + vi * cb;
-  const vd U2 = UT * UT + UP * UP;
-  const vm skip = U2 < 1e-12;  // U = 0: element skipped
-  const vd U = sl::select<N>(skip, zero, sl::sqrt<N>(U2));
-  const vd al = theta_b + twist - sl::atan2_fast<N>(UP, UT);
+  const vd vi = f.vi, UT = f.UT, UP = f.UP, U = f.U;
+  const typename sl::V<N>::m skip = f.skip;
   vd cl, cd;
-  grid_lookup<N>(grid, al, cl, cd);
+  grid_lookup<N>(grid, f.al, cl, cd);
   const vd q = rho_air * hcw * U;  // times U: 0.5 rho c U^2 dr / U
   ElementTerms<N> t;
   t.fn = sl::select<N>(skip, zero, q * (cl * UT - cd * UP));
@@ -80,6 +96,17 @@ inline ElementTerms<N> element_terms(const double* grid, E rho, E rbar, E hcw, E
   t.m_rt = r * t.fn;
   t.q_shaft = (e + rho * cb) * t.ft;
   return t;
+}
+
+//! One element's terms, lane by lane, the operations of the scalar element loop. Either the element
+//! or the blade differs between the lanes: E (the element's constants) and B (the blade's terms)
+//! are each a vector or a double, and every lane gets the same IEEE operations either way.
+template <int N, bool kRadialDrag, class E, class B>
+inline ElementTerms<N> element_terms(const double* grid, E rho, E rbar, E hcw, E twist, E r, B T0, B T1, B P0, B P1,
+                                     B R0, B theta_b, B cb, B sb, B grad, double e, double l0, double kind,
+                                     double rho_air) {
+  const ElementFlow<N> f = element_flow<N>(rho, rbar, twist, T0, T1, P0, P1, theta_b, cb, grad, l0, kind);
+  return element_loads<N, kRadialDrag>(grid, f, rho, hcw, r, R0, cb, sb, e, rho_air);
 }
 
 template <int N, bool kRadialDrag>
@@ -137,10 +164,15 @@ inline ElementTerms<N> lane_element_sums(const ElementArrays& A, int k0, int k1,
                                          const LaneBlades<N>& b, double e, double l0, double kind, double rho_air) {
   const typename simd_lanes::V<N>::d zero = simd_lanes::splat<N>(0.0);
   ElementTerms<N> r{zero, zero, zero, zero, zero, zero, zero};
+  // Two passes: every element's flow and angle first (the elements' sqrt and atan2 chains overlap),
+  // then the section lookups and the sums.
+  ElementFlow<N> flow[kPaddedElements];
+  for (int k = k0; k < k1; ++k)
+    flow[k] = element_flow<N>(A.rho[k], A.rbar[k], A.twist[k], b.T0, b.T1, b.P0, b.P1, b.theta_b, b.cb, b.grad, l0,
+                              kind);
   for (int k = k0; k < k1; ++k) {
     const ElementTerms<N> t =
-        element_terms<N, kRadialDrag>(grid, A.rho[k], A.rbar[k], A.half_c_w[k], A.twist[k], A.r[k], b.T0, b.T1, b.P0,
-                                      b.P1, b.R0, b.theta_b, b.cb, b.sb, b.grad, e, l0, kind, rho_air);
+        element_loads<N, kRadialDrag>(grid, flow[k], A.rho[k], A.half_c_w[k], A.r[k], b.R0, b.cb, b.sb, e, rho_air);
     r.fn = r.fn + t.fn;
     r.ft = r.ft + t.ft;
     if constexpr (kRadialDrag) r.fb = r.fb + t.fb;
@@ -185,13 +217,21 @@ inline ElementTerms<N> blade_element_sums_paired(const ElementArrays& A, int n_e
   w.sb = sl::twice<W>(b.sb), w.grad = sl::twice<W>(b.grad);
   const vw zero = sl::splat<W>(0.0);
   ElementTerms<W> r{zero, zero, zero, zero, zero, zero, zero};
+  // Two passes (as the scalar element loop): every element's flow and angle first, so that the
+  // elements' sqrt and atan2 chains overlap, then the section lookups and the sums.
+  ElementFlow<W> flow[kPaddedElements / 2];
   for (int k = 0; k < n0; ++k) {
     const int k1 = n0 + k;  // <= n_el: at most the padding element
-    const ElementTerms<W> t = element_terms<W, kRadialDrag>(
-        grid, sl::halves<W>(A.rho[k], A.rho[k1]), sl::halves<W>(A.rbar[k], A.rbar[k1]),
-        sl::halves<W>(A.half_c_w[k], A.half_c_w[k1]), sl::halves<W>(A.twist[k], A.twist[k1]),
-        sl::halves<W>(A.r[k], A.r[k1]), w.T0, w.T1, w.P0, w.P1, w.R0, w.theta_b, w.cb, w.sb, w.grad, e, l0, kind,
-        rho_air);
+    flow[k] = element_flow<W>(sl::halves<W>(A.rho[k], A.rho[k1]), sl::halves<W>(A.rbar[k], A.rbar[k1]),
+                              sl::halves<W>(A.twist[k], A.twist[k1]), w.T0, w.T1, w.P0, w.P1, w.theta_b, w.cb, w.grad,
+                              l0, kind);
+  }
+  for (int k = 0; k < n0; ++k) {
+    const int k1 = n0 + k;
+    const ElementTerms<W> t = element_loads<W, kRadialDrag>(grid, flow[k], sl::halves<W>(A.rho[k], A.rho[k1]),
+                                                            sl::halves<W>(A.half_c_w[k], A.half_c_w[k1]),
+                                                            sl::halves<W>(A.r[k], A.r[k1]), w.R0, w.cb, w.sb, e,
+                                                            rho_air);
     r.fn = r.fn + t.fn;
     r.ft = r.ft + t.ft;
     if constexpr (kRadialDrag) r.fb = r.fb + t.fb;
