@@ -58,7 +58,7 @@ struct ElementFlow {
   typename simd_lanes::V<N>::m skip;
 };
 
-//! The first half of element_terms: the flow (the operations of the scalar element loop's first pass).
+//! The first part of element_terms: the flow (the operations of the scalar element loop's first pass).
 template <int N, class E, class B>
 inline ElementFlow<N> element_flow(E rho, E rbar, E twist, B T0, B T1, B P0, B P1, B theta_b, B cb, B grad, double l0,
                                    double kind) {
@@ -75,7 +75,7 @@ inline ElementFlow<N> element_flow(E rho, E rbar, E twist, B T0, B T1, B P0, B P
   return f;
 }
 
-//! The second half: the section lookup and the element's terms of the sums.
+//! The second part of element_terms: the section lookup and the element's terms of the sums.
 template <int N, bool kRadialDrag, class E, class B>
 inline ElementTerms<N> element_loads(const double* grid, const ElementFlow<N>& f, E rho, E hcw, E r, B R0, B cb, B sb,
                                      double e, double rho_air) {
@@ -157,6 +157,19 @@ struct LaneBlades {
   typename simd_lanes::V<N>::d T0, T1, P0, P1, R0, theta_b, cb, sb, grad;
 };
 
+//! r += t lane by lane, the terms of one element added to the sums (q_shaft's subtracted; fb only
+//! with radial drag).
+template <bool kRadialDrag, int N>
+inline void accumulate(ElementTerms<N>& r, const ElementTerms<N>& t) {
+  r.fn = r.fn + t.fn;
+  r.ft = r.ft + t.ft;
+  if constexpr (kRadialDrag) r.fb = r.fb + t.fb;
+  r.m_flap = r.m_flap + t.m_flap;
+  r.m_lag = r.m_lag + t.m_lag;
+  r.m_rt = r.m_rt + t.m_rt;
+  r.q_shaft = r.q_shaft - t.q_shaft;
+}
+
 //! The elements k0..k1-1 of N blades, one per lane, element by element (the element constants
 //! shared by the lanes), each lane summing in element order.
 template <int N, bool kRadialDrag>
@@ -173,13 +186,7 @@ inline ElementTerms<N> lane_element_sums(const ElementArrays& A, int k0, int k1,
   for (int k = k0; k < k1; ++k) {
     const ElementTerms<N> t =
         element_loads<N, kRadialDrag>(grid, flow[k], A.rho[k], A.half_c_w[k], A.r[k], b.R0, b.cb, b.sb, e, rho_air);
-    r.fn = r.fn + t.fn;
-    r.ft = r.ft + t.ft;
-    if constexpr (kRadialDrag) r.fb = r.fb + t.fb;
-    r.m_flap = r.m_flap + t.m_flap;
-    r.m_lag = r.m_lag + t.m_lag;
-    r.m_rt = r.m_rt + t.m_rt;
-    r.q_shaft = r.q_shaft - t.q_shaft;
+    accumulate<kRadialDrag>(r, t);
   }
   return r;
 }
@@ -232,13 +239,7 @@ inline ElementTerms<N> blade_element_sums_paired(const ElementArrays& A, int n_e
                                                             sl::halves<W>(A.half_c_w[k], A.half_c_w[k1]),
                                                             sl::halves<W>(A.r[k], A.r[k1]), w.R0, w.cb, w.sb, e,
                                                             rho_air);
-    r.fn = r.fn + t.fn;
-    r.ft = r.ft + t.ft;
-    if constexpr (kRadialDrag) r.fb = r.fb + t.fb;
-    r.m_flap = r.m_flap + t.m_flap;
-    r.m_lag = r.m_lag + t.m_lag;
-    r.m_rt = r.m_rt + t.m_rt;
-    r.q_shaft = r.q_shaft - t.q_shaft;
+    accumulate<kRadialDrag>(r, t);
   }
   auto join = [](vw v) { return sl::lower_half<W>(v) + sl::upper_half<W>(v); };
   return {join(r.fn), join(r.ft), join(r.fb), join(r.m_flap), join(r.m_lag), join(r.m_rt), join(r.q_shaft)};
