@@ -248,6 +248,7 @@ TEST(AeroSurface, VectorisedStripsEqualTheScalarForm) {
   };
   std::vector<SimdLevel> levels{SimdLevel::baseline};
   if (simd_level_available(SimdLevel::avx2)) levels.push_back(SimdLevel::avx2);
+  if (simd_level_available(SimdLevel::avx512)) levels.push_back(SimdLevel::avx512);
   for (int strips : {1, 3, 4, 5, 7, 12, 32}) {
     LiftingSurfaceParams p = wing(strips % 2 ? strips + 1 : strips);
     if (strips % 2) {  // one-sided (fin-like) surface with an odd strip count
@@ -286,6 +287,63 @@ TEST(AeroSurface, VectorisedStripsEqualTheScalarForm) {
         ASSERT_EQ(a.lift, b.lift);
         ASSERT_EQ(a.wash_fraction, b.wash_fraction);
       }
+    }
+  }
+}
+
+// Several surfaces in one kernel call give each surface's own evaluation bit for bit (reference:
+// surface_loads one surface at a time): one to six surfaces (beyond the kernel's four the rest go
+// one by one), each with its own flow, washes on some, strip counts 1..12.
+TEST(AeroSurface, SurfacesInOneCallEqualOneAtATime) {
+  std::uint64_t state = 777;
+  auto uni = [&](double a, double b) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return a + (b - a) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  std::vector<LiftingSurfaceParams> ps;
+  for (int strips : {12, 4, 3, 3, 5, 1}) {
+    LiftingSurfaceParams p = wing(strips % 2 ? strips + 1 : strips);
+    if (strips % 2) {
+      p.symmetric = false;
+      p.strips = strips;
+      p.dihedral = deg2rad(-90.0);
+      p.position_b = Vec3(-5.0, 0.4, uni(-2, 2));
+      p.finalize();
+    }
+    ps.push_back(p);
+  }
+  for (int trial = 0; trial < 200; ++trial) {
+    AirframeKinematics k = flow(uni(0.0, 80.0), uni(-kPi, kPi), uni(-0.5, 0.5));
+    k.omega_b = Vec3(uni(-1, 1), uni(-1, 1), uni(-1, 1));
+    RotorWash w[2];
+    for (int i = 0; i < 2; ++i) {
+      w[i].hub_b = Vec3(uni(-1, 3), uni(0, 2), (i == 0 ? -1 : 1) * uni(3, 5));
+      w[i].direction_b = Vec3(uni(-1, 0), uni(-1, 0.2), uni(-0.2, 0.2)).normalized();
+      w[i].radius = uni(1.5, 3.5);
+      w[i].velocity_b = Vec3(uni(-15, 0), uni(-15, 0), uni(-1, 1));
+    }
+    const double defl[3] = {uni(-0.6, 0.6), uni(-0.6, 0.6), uni(-0.6, 0.6)};
+    SurfaceFlow fl[6];
+    const LiftingSurfaceParams* pp[6];
+    const SurfaceFlow* fp[6];
+    for (int s = 0; s < 6; ++s) {
+      fl[s].deflections = defl;
+      fl[s].deflection_count = 3;
+      fl[s].alpha_shift = uni(-0.1, 0.1);
+      if (s % 2 == 0) fl[s].washes = w, fl[s].wash_count = 2;
+      pp[s] = &ps[static_cast<std::size_t>(s)];
+      fp[s] = &fl[s];
+    }
+    const int count = 1 + trial % 6;
+    SurfaceResult many[6];
+    surface_loads(pp, fp, count, k, many);
+    for (int s = 0; s < count; ++s) {
+      const SurfaceResult one = surface_loads(*pp[s], k, *fp[s]);
+      ASSERT_TRUE(many[s].loads.force_b == one.loads.force_b && many[s].loads.moment_b == one.loads.moment_b)
+          << "count " << count << " surface " << s << " trial " << trial;
+      ASSERT_EQ(many[s].lift_coefficient, one.lift_coefficient);
+      ASSERT_EQ(many[s].max_alpha_eff, one.max_alpha_eff);
+      ASSERT_EQ(many[s].wash_fraction, one.wash_fraction);
     }
   }
 }

@@ -269,12 +269,16 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
   return surface_loads(p, k, f, p.simd_level);
 }
 
-SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f,
-                            SimdLevel level) {
-  using aero_detail::kStripMaxWashes;
-  if (f.wash_count > kStripMaxWashes || p.strip_table.empty()) return surface_loads_scalar(p, k, f);
+namespace {
+//! Whether the strip kernel can evaluate the surface with these washes (else the scalar form).
+bool kernel_applies(const LiftingSurfaceParams& p, const SurfaceFlow& f) {
+  return f.wash_count <= aero_detail::kStripMaxWashes && !p.strip_table.empty();
+}
+
+//! The strip kernel's input for one surface and evaluation.
+void kernel_input(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f,
+                  aero_detail::StripKernelInput& in) {
   static_assert(sizeof(StripSolution) == 4 * sizeof(double));
-  aero_detail::StripKernelInput in;
   in.strips = p.strips;
   in.arrays = &p.strip_arrays;
   for (int j = 0; j < 3; ++j) {
@@ -330,8 +334,9 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
   in.table = &p.strip_table.node.front().cl;
   in.table_last = static_cast<int>(p.strip_table.node.size()) - 2;
   in.table_inv_step = p.strip_table.inv_step;
-  aero_detail::StripSums sums{};
-  aero_detail::strip_kernel(level)(in, sums);
+}
+
+SurfaceResult result_of(const LiftingSurfaceParams& p, const aero_detail::StripSums& sums) {
   SurfaceResult res;
   res.loads.force_b = Vec3(sums.force[0], sums.force[1], sums.force[2]);
   res.loads.moment_b = Vec3(sums.moment[0], sums.moment[1], sums.moment[2]);
@@ -340,6 +345,36 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
   res.max_alpha_eff = sums.max_alpha_eff;
   res.lift_coefficient = sums.cl_sum / p.strips;
   return res;
+}
+}  // namespace
+
+SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f,
+                            SimdLevel level) {
+  if (!kernel_applies(p, f)) return surface_loads_scalar(p, k, f);
+  aero_detail::StripKernelInput in;
+  kernel_input(p, k, f, in);
+  aero_detail::StripSums sums{};
+  aero_detail::strip_kernel(level)(&in, 1, &sums);
+  return result_of(p, sums);
+}
+
+void surface_loads(const LiftingSurfaceParams* const* p, const SurfaceFlow* const* f, int count,
+                   const AirframeKinematics& k, SurfaceResult* out) {
+  aero_detail::StripKernelInput in[aero_detail::kStripMaxSurfaces];
+  aero_detail::StripSums sums[aero_detail::kStripMaxSurfaces];
+  int idx[aero_detail::kStripMaxSurfaces];
+  int n = 0;
+  for (int s = 0; s < count; ++s) {
+    if (n == aero_detail::kStripMaxSurfaces || !kernel_applies(*p[s], *f[s]) || p[s]->simd_level != p[0]->simd_level) {
+      out[s] = surface_loads(*p[s], k, *f[s]);
+      continue;
+    }
+    kernel_input(*p[s], k, *f[s], in[n]);
+    sums[n] = aero_detail::StripSums{};
+    idx[n++] = s;
+  }
+  if (n > 0) aero_detail::strip_kernel(p[idx[0]]->simd_level)(in, n, sums);
+  for (int j = 0; j < n; ++j) out[idx[j]] = result_of(*p[idx[j]], sums[j]);
 }
 
 namespace {

@@ -194,6 +194,12 @@ SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinemat
 //! The same with the strip kernel of the given instruction-set level (tests, benchmarks).
 SurfaceResult surface_loads(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f,
                             SimdLevel level);
+//! Several surfaces in one strip-kernel call (out[s] = surface_loads(*p[s], k, *f[s]), the same
+//! bits): the kernel computes every surface's strip flows first, then their solutions, so that the
+//! dependency chains of small surfaces (tails, fins: one vector of strips each) overlap. Surfaces
+//! the kernel does not take, or beyond the kernel's surface count, are evaluated one by one.
+void surface_loads(const LiftingSurfaceParams* const* p, const SurfaceFlow* const* f, int count,
+                   const AirframeKinematics& k, SurfaceResult* out);
 //! The same, one strip at a time (reference form of surface_loads()).
 SurfaceResult surface_loads_scalar(const LiftingSurfaceParams& p, const AirframeKinematics& k, const SurfaceFlow& f);
 

@@ -6,7 +6,9 @@
 
 namespace fdyn::aero_detail {
 
-void strip_kernel_baseline(const StripKernelInput& in, StripSums& out) { strip_kernel_lanes<2>(in, out); }
+void strip_kernel_baseline(const StripKernelInput* in, int count, StripSums* out) {
+  strip_kernel_lanes<2>(in, count, out);
+}
 
 StripKernel strip_kernel(SimdLevel level) {
 #if defined(FDYN_HAVE_AVX2_KERNELS)

@@ -1,7 +1,8 @@
 #pragma once
 //! The strip kernel of a lifting surface (surface_loads, aero/lifting_surface.hpp) with a tabulated
 //! strip solution: each strip's flow (velocity, rotor wash, angle), its solution, forces and
-//! moments, several strips per SIMD vector, summed in four partial sums (kStripPartials). Compiled
+//! moments, several strips per SIMD vector, summed in four partial sums (kStripPartials); one call
+//! takes up to kStripMaxSurfaces surfaces, every surface's flows first, then their solutions. Compiled
 //! twice: two lanes with the baseline instruction set (strip_kernel.cpp) and four lanes with AVX2
 //! (strip_kernel_avx2.cpp), chosen at run time (math/simd_level.hpp). Both repeat the operations of
 //! surface_loads_scalar() in its order, so they are bit-identical to it (unit test). Plain data only
@@ -61,9 +62,12 @@ struct StripSums {
   double lift, cl_sum, wash_fraction, max_alpha_eff;
 };
 
-using StripKernel = void (*)(const StripKernelInput& in, StripSums& out);
-void strip_kernel_baseline(const StripKernelInput& in, StripSums& out);
-void strip_kernel_avx2(const StripKernelInput& in, StripSums& out);  //!< only with AVX2
+//! Surfaces per kernel call (their flows are computed first, then their solutions and sums).
+inline constexpr int kStripMaxSurfaces = 4;
+//! The kernel of `count` surfaces (1..kStripMaxSurfaces): in[s] gives out[s] (added to it).
+using StripKernel = void (*)(const StripKernelInput* in, int count, StripSums* out);
+void strip_kernel_baseline(const StripKernelInput* in, int count, StripSums* out);
+void strip_kernel_avx2(const StripKernelInput* in, int count, StripSums* out);  //!< only with AVX2
 //! The kernel of `level` (the baseline when the CPU lacks it).
 StripKernel strip_kernel(SimdLevel level);
 

@@ -6,7 +6,7 @@
 
 namespace fdyn::aero_detail {
 
-void strip_kernel_avx2(const StripKernelInput& in, StripSums& out) { strip_kernel_lanes<4>(in, out); }
+void strip_kernel_avx2(const StripKernelInput* in, int count, StripSums* out) { strip_kernel_lanes<4>(in, count, out); }
 
 }  // namespace fdyn::aero_detail
 #endif

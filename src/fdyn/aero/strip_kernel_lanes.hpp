@@ -46,29 +46,20 @@ inline typename simd_lanes::V<N>::d wash_weights(const StripWash& w, typename si
   return sl::select<N>(s <= 0.0, sl::splat<N>(0.0), u * u * (3.0 - 2.0 * u));
 }
 
+//! Each strip's flow and angle, from the first pass of the strip kernel over one surface.
 template <int N>
-inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
+struct StripFlow {
+  static constexpr int kVectors = kStripArrayLength / N;
+  typename simd_lanes::V<N>::d u[kVectors], wn[kVectors], V2[kVectors], alpha[kVectors], wash[kVectors];
+};
+
+//! The first pass over one surface: each strip's velocity, rotor wash, in-plane speed and angle.
+template <int N>
+inline void strip_flow(const StripKernelInput& in, StripFlow<N>& fl) {
   namespace sl = simd_lanes;
   using vd = typename sl::V<N>::d;
   using vm = typename sl::V<N>::m;
-  constexpr double kPi = std::numbers::pi;
-  static_assert(kStripArrayLength % N == 0);
-  static_assert(kStripPartials % N == 0);
-  constexpr int G = kStripPartials / N;  // accumulator vectors per sum: strip i adds to partial i mod 4
   const StripArrays& A = *in.arrays;
-  const vd zero = sl::splat<N>(0.0);
-  vd a_f[G][3], a_m[G][3], a_fy[G], a_cl[G], a_wash[G], a_mae[G];
-  for (int g = 0; g < G; ++g) {
-    for (int c = 0; c < 3; ++c) a_f[g][c] = zero, a_m[g][c] = zero;
-    a_fy[g] = zero, a_cl[g] = zero, a_wash[g] = zero, a_mae[g] = zero;
-  }
-  const double n_strips = in.strips;
-  const double* T = in.table;
-  // Two passes over the strips (as the scalar element loop of the rotor): (1) each strip's flow and
-  // angle, (2) its solution, forces and moments. The long sqrt/atan2 chains of several strips then
-  // overlap instead of each waiting for the previous strip's table lookup and sums.
-  constexpr int kVectors = kStripArrayLength / N;
-  vd s_u[kVectors], s_wn[kVectors], s_V2[kVectors], s_alpha[kVectors], s_wash[kVectors];
   for (int i = 0; i < in.strips; i += N) {
     const int v = i / N;
     // The strip's flow: velocity relative to the air, rotor wash, in-plane speed, geometric angle.
@@ -98,19 +89,40 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
       std::memcpy(&covered, A.control_mask[c] + i, sizeof covered);
       alpha = sl::select<N>(covered, alpha + in.control_angle[c] * sl::load<N>(A.control_factor[c] + i), alpha);
     }
-    s_u[v] = u;
-    s_wn[v] = wn;
-    s_V2[v] = u * u + wn * wn;
-    s_alpha[v] = alpha;
-    s_wash[v] = wash_w;
+    fl.u[v] = u;
+    fl.wn[v] = wn;
+    fl.V2[v] = u * u + wn * wn;
+    fl.alpha[v] = alpha;
+    fl.wash[v] = wash_w;
   }
+}
+
+//! The second pass over one surface: the strip solutions, forces and moments, and the sums.
+template <int N>
+inline void strip_loads(const StripKernelInput& in, const StripFlow<N>& fl, StripSums& res) {
+  namespace sl = simd_lanes;
+  using vd = typename sl::V<N>::d;
+  using vm = typename sl::V<N>::m;
+  constexpr double kPi = std::numbers::pi;
+  static_assert(kStripArrayLength % N == 0);
+  static_assert(kStripPartials % N == 0);
+  constexpr int G = kStripPartials / N;  // accumulator vectors per sum: strip i adds to partial i mod 4
+  const StripArrays& A = *in.arrays;
+  const vd zero = sl::splat<N>(0.0);
+  vd a_f[G][3], a_m[G][3], a_fy[G], a_cl[G], a_wash[G], a_mae[G];
+  for (int g = 0; g < G; ++g) {
+    for (int c = 0; c < 3; ++c) a_f[g][c] = zero, a_m[g][c] = zero;
+    a_fy[g] = zero, a_cl[g] = zero, a_wash[g] = zero, a_mae[g] = zero;
+  }
+  const double n_strips = in.strips;
+  const double* T = in.table;
   for (int i = 0; i < in.strips; i += N) {
     const int v = i / N;
     const int g = v % G;
     const vd px = sl::load<N>(A.x + i), py = sl::load<N>(A.y + i), pz = sl::load<N>(A.z + i);
     const vd ax = px - in.cg[0], ay = py - in.cg[1], az = pz - in.cg[2];  // pos - cg
-    const vd u = s_u[v], wn = s_wn[v], V2 = s_V2[v], wash_w = s_wash[v];
-    vd alpha = s_alpha[v];
+    const vd u = fl.u[v], wn = fl.wn[v], V2 = fl.V2[v], wash_w = fl.wash[v];
+    vd alpha = fl.alpha[v];
     const vd V = sl::sqrt<N>(V2);
     // The strip solution (table), forces and moments.
     alpha = vwrap_pi<N>(alpha);
@@ -174,6 +186,16 @@ inline void strip_kernel_lanes(const StripKernelInput& in, StripSums& res) {
   res.wash_fraction += total(a_wash);
   for (int g = 0; g < G; ++g)
     for (int l = 0; l < N; ++l) res.max_alpha_eff = res.max_alpha_eff < a_mae[g][l] ? a_mae[g][l] : res.max_alpha_eff;
+}
+
+//! The strip kernel of `count` surfaces (at most kStripMaxSurfaces): first every surface's flow and
+//! angles, then their solutions and sums, so that the strips' long sqrt/atan2 chains overlap across
+//! strips and surfaces (the operations of each strip as in surface_loads_scalar()).
+template <int N>
+inline void strip_kernel_lanes(const StripKernelInput* in, int count, StripSums* res) {
+  StripFlow<N> fl[kStripMaxSurfaces];
+  for (int s = 0; s < count; ++s) strip_flow<N>(in[s], fl[s]);
+  for (int s = 0; s < count; ++s) strip_loads<N>(in[s], fl[s], res[s]);
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ namespace fdyn {
 namespace {
 //! Rotor speed below which the available torque is capped (avoids P/Omega -> infinity) [rad/s].
 constexpr double kMinGovernedSpeed = 1.0;
+//! Vertical tails a vehicle file may give (`vertical_tails`).
+constexpr int kMaxFins = 4;
 //! Channels of the airframe control surfaces, in the order of the deflection array.
 const std::vector<std::string> kSurfaceChannels = {"elevator", "aileron", "rudder"};
 
@@ -287,12 +289,24 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   tf.deflections = defl;
   tf.deflection_count = 3;
   tf.alpha_shift = -p_.deps_dalpha * wr.lift_coefficient / p_.wing_lift_slope;  // downwash
-  e.htail = surface_loads(p_.htail, k, tf).loads;
   const AeroAngles aa = aero_angles(v_air_b);
   SurfaceFlow ff = tf;
   ff.alpha_shift = (p_.sidewash_factor - 1.0) * aa.beta;  // sidewash (DATCOM 5.6.1.1)
+  // The tail surfaces in one strip-kernel call (their strips' chains overlap), in file order.
+  const LiftingSurfaceParams* tails[1 + kMaxFins];
+  const SurfaceFlow* tail_flows[1 + kMaxFins];
+  SurfaceResult tail_results[1 + kMaxFins];
+  const int n_tails = 1 + static_cast<int>(p_.fins.size());
+  tails[0] = &p_.htail;
+  tail_flows[0] = &tf;
+  for (std::size_t i = 0; i < p_.fins.size(); ++i) {
+    tails[1 + i] = &p_.fins[i];
+    tail_flows[1 + i] = &ff;
+  }
+  surface_loads(tails, tail_flows, n_tails, k, tail_results);
+  e.htail = tail_results[0].loads;
   e.fins = AeroLoads{};
-  for (const auto& f : p_.fins) e.fins += surface_loads(f, k, ff).loads;
+  for (int i = 1; i < n_tails; ++i) e.fins += tail_results[i].loads;
   e.fuselage = fuselage_loads(p_.fuselage, k);
   e.nacelles = AeroLoads{};
   for (int side = 0; side < 2; ++side) {
@@ -610,7 +624,7 @@ TiltrotorParams read_tiltrotor_params(const ConfigNode& root) {
   };
   p.wing = read_lifting_surface(root["wing"], kSurfaceChannels, airfoil_once);
   p.htail = read_lifting_surface(root["horizontal_tail"], kSurfaceChannels, airfoil_once);
-  for (const auto& f : root["vertical_tails"].items(1, 4)) p.fins.push_back(read_lifting_surface(f, kSurfaceChannels, airfoil_once));
+  for (const auto& f : root["vertical_tails"].items(1, kMaxFins)) p.fins.push_back(read_lifting_surface(f, kSurfaceChannels, airfoil_once));
   p.fuselage = read_fuselage(root["fuselage"]);
   {
     const ConfigNode i = root["interference"];
