@@ -191,11 +191,6 @@ inline typename V<N>::d trunc_index(typename V<N>::d v, int* idx) {
 //! table[idx[l]] lane by lane.
 template <int N>
 inline typename V<N>::d gather(const double* table, const int* idx) {
-#if defined(__AVX512F__)
-  if constexpr (N == 8)
-    return reinterpret_cast<typename V<N>::d>(
-        _mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), table, 8));
-#endif
 #if defined(__AVX2__)
   if constexpr (N == 4)
     return reinterpret_cast<typename V<N>::d>(_mm256_mask_i32gather_pd(
