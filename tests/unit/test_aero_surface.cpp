@@ -235,17 +235,34 @@ TEST(AeroSurface, RotorWashSeenByStripsUnderTheRotor) {
   EXPECT_GT(washed.loads.force_b.y(), base.loads.force_b.y());
 }
 
-// The strip kernels of surface_loads() (two lanes, baseline; four lanes, AVX2, when the CPU has it:
-// both are run here) repeat the scalar form's operations lane by lane: bit-identical results
+// Uniform numbers in [a, b) from a xorshift generator: deterministic, no library dependence.
+struct Uniform {
+  std::uint64_t state;
+  double operator()(double a, double b) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return a + (b - a) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  }
+};
+
+// Two random rotor wakes beside a wing (hub, direction, radius, wash velocity), with a disk normal
+// (skewed wake) when `skewed`.
+void random_washes(Uniform& uni, RotorWash (&w)[2], bool skewed) {
+  for (int i = 0; i < 2; ++i) {
+    w[i].hub_b = Vec3(uni(-1, 3), uni(0, 2), (i == 0 ? -1 : 1) * uni(3, 5));
+    w[i].direction_b = Vec3(uni(-1, 0), uni(-1, 0.2), uni(-0.2, 0.2)).normalized();
+    w[i].radius = uni(1.5, 3.5);
+    w[i].velocity_b = Vec3(uni(-15, 0), uni(-15, 0), uni(-1, 1));
+    if (skewed) w[i].disk_normal_b = Vec3(uni(-1, 0), uni(-1, 0), 0.0).normalized();
+  }
+}
+
+// The strip kernels of surface_loads() (two lanes, baseline; four lanes, AVX2, also at the AVX-512
+// level, when the CPU has it: every level is run here) repeat the scalar form's operations lane by lane: bit-identical results
 // (reference: surface_loads_scalar) over random flows (angles past +-180 deg included), body rates,
 // rotor washes (skewed, plain and absent), control deflections, odd and even strip counts, partial
 // vectors, one-sided surfaces.
 TEST(AeroSurface, VectorisedStripsEqualTheScalarForm) {
-  std::uint64_t state = 12345;
-  auto uni = [&](double a, double b) {  // xorshift: deterministic, no library dependence
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return a + (b - a) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  Uniform uni{12345};
   std::vector<SimdLevel> levels{SimdLevel::baseline};
   if (simd_level_available(SimdLevel::avx2)) levels.push_back(SimdLevel::avx2);
   if (simd_level_available(SimdLevel::avx512)) levels.push_back(SimdLevel::avx512);
@@ -262,13 +279,7 @@ TEST(AeroSurface, VectorisedStripsEqualTheScalarForm) {
       k.omega_b = Vec3(uni(-1, 1), uni(-1, 1), uni(-1, 1));
       k.cg_b = Vec3(uni(-0.3, 0.3), uni(-0.3, 0.3), 0.0);
       RotorWash w[2];
-      for (int i = 0; i < 2; ++i) {
-        w[i].hub_b = Vec3(uni(-1, 3), uni(0, 2), (i == 0 ? -1 : 1) * uni(3, 5));
-        w[i].direction_b = Vec3(uni(-1, 0), uni(-1, 0.2), uni(-0.2, 0.2)).normalized();
-        w[i].radius = uni(1.5, 3.5);
-        w[i].velocity_b = Vec3(uni(-15, 0), uni(-15, 0), uni(-1, 1));
-        if (trial % 3 != 0) w[i].disk_normal_b = Vec3(uni(-1, 0), uni(-1, 0), 0.0).normalized();
-      }
+      random_washes(uni, w, trial % 3 != 0);
       const double defl[3] = {uni(-0.6, 0.6), uni(-0.6, 0.6), uni(-0.6, 0.6)};
       SurfaceFlow f;
       f.washes = trial % 4 == 0 ? nullptr : w;
@@ -295,11 +306,7 @@ TEST(AeroSurface, VectorisedStripsEqualTheScalarForm) {
 // surface_loads one surface at a time): one to six surfaces (beyond the kernel's four the rest go
 // one by one), each with its own flow, washes on some, strip counts 1..12.
 TEST(AeroSurface, SurfacesInOneCallEqualOneAtATime) {
-  std::uint64_t state = 777;
-  auto uni = [&](double a, double b) {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return a + (b - a) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  Uniform uni{777};
   std::vector<LiftingSurfaceParams> ps;
   for (int strips : {12, 4, 3, 3, 5, 1}) {
     LiftingSurfaceParams p = wing(strips % 2 ? strips + 1 : strips);
@@ -316,12 +323,7 @@ TEST(AeroSurface, SurfacesInOneCallEqualOneAtATime) {
     AirframeKinematics k = flow(uni(0.0, 80.0), uni(-kPi, kPi), uni(-0.5, 0.5));
     k.omega_b = Vec3(uni(-1, 1), uni(-1, 1), uni(-1, 1));
     RotorWash w[2];
-    for (int i = 0; i < 2; ++i) {
-      w[i].hub_b = Vec3(uni(-1, 3), uni(0, 2), (i == 0 ? -1 : 1) * uni(3, 5));
-      w[i].direction_b = Vec3(uni(-1, 0), uni(-1, 0.2), uni(-0.2, 0.2)).normalized();
-      w[i].radius = uni(1.5, 3.5);
-      w[i].velocity_b = Vec3(uni(-15, 0), uni(-15, 0), uni(-1, 1));
-    }
+    random_washes(uni, w, false);
     const double defl[3] = {uni(-0.6, 0.6), uni(-0.6, 0.6), uni(-0.6, 0.6)};
     SurfaceFlow fl[6];
     const LiftingSurfaceParams* pp[6];
