@@ -8,6 +8,13 @@
 //! divisions instead of N (N - 1) / 2 + N). Each such product differs from the quotient by at most
 //! one rounding, so the solution agrees with Eigen's to round-off times the condition number (unit
 //! test). A zero pivot gives inf/NaN, as Eigen. Pure function, no allocation.
+//!
+//! Most systems met in the models never exchange rows (the rotor/body coupling matrix is dominated
+//! by its mass and inertia diagonal). lu_solve therefore first eliminates without exchanges, with
+//! every index known at compile time so the matrix stays in registers, while checking that partial
+//! pivoting would have kept each diagonal pivot (no entry below it larger in magnitude, the pivot
+//! non-zero). Then the operations are exactly those of the pivoting form, and so are the bits; if
+//! the check fails, the pivoting form solves the system from the start.
 #include <cmath>
 #include <utility>
 
@@ -24,10 +31,57 @@ inline double pairwise_sum(const double* t, int len) {
   const int h = len / 2;
   return pairwise_sum(t, h) + pairwise_sum(t + h, len - h);
 }
-}  // namespace small_lu_detail
 
+//! The triangular solves L U x = b in place (L unit lower below the diagonal of a, U on and above
+//! it); x holds b on entry (permuted, if rows were exchanged).
 template <int N>
-Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& b) {
+inline void lu_substitute(const double (&a)[N][N], double (&x)[N]) {
+  double t[N];
+#pragma GCC unroll 8
+  for (int i = 1; i < N; ++i) {  // unit lower: x_i -= sum_{j<i} L_ij x_j
+#pragma GCC unroll 8
+    for (int j = 0; j < i; ++j) t[j] = a[i][j] * x[j];
+    x[i] -= pairwise_sum(t, i);
+  }
+#pragma GCC unroll 8
+  for (int i = N - 1; i >= 0; --i) {  // upper: x_i = (x_i - sum_{j>i} U_ij x_j) / U_ii
+    const int len = N - 1 - i;
+    if (len > 0) {
+#pragma GCC unroll 8
+      for (int j = 0; j < len; ++j) t[j] = a[i][i + 1 + j] * x[i + 1 + j];
+      x[i] -= pairwise_sum(t, len);
+    }
+    x[i] *= 1.0 / a[i][i];
+  }
+}
+
+//! Elimination without row exchanges, in place (the same operations as lu_solve_pivoting's when it
+//! keeps every diagonal pivot). Returns false when partial pivoting would exchange rows, or a pivot
+//! is zero or NaN: then a holds no usable factorisation.
+template <int N>
+inline bool lu_without_exchanges(double (&a)[N][N]) {
+  bool kept = true;
+#pragma GCC unroll 8
+  for (int k = 0; k < N - 1; ++k) {
+    const double d = std::abs(a[k][k]);
+    kept &= d > 0.0;
+#pragma GCC unroll 8
+    for (int r = k + 1; r < N; ++r) kept &= !(std::abs(a[r][k]) > d);
+    const double inv_piv = 1.0 / a[k][k];
+#pragma GCC unroll 8
+    for (int r = k + 1; r < N; ++r) a[r][k] *= inv_piv;
+#pragma GCC unroll 8
+    for (int r = k + 1; r < N; ++r)
+#pragma GCC unroll 8
+      for (int c = k + 1; c < N; ++c) a[r][c] -= a[k][c] * a[r][k];
+  }
+  return kept;
+}
+
+//! The general form: partial pivoting (row exchanges), the matrix in memory.
+template <int N>
+Eigen::Matrix<double, N, 1> lu_solve_pivoting(const Eigen::Matrix<double, N, N>& A,
+                                              const Eigen::Matrix<double, N, 1>& b) {
   static_assert(N >= 2 && N <= 8, "lu_solve: 2 <= N <= 8");
   double a[N][N];  // a[row][col]
   for (int r = 0; r < N; ++r)
@@ -60,20 +114,30 @@ Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const
   }
   double x[N];
   for (int i = 0; i < N; ++i) x[i] = b(perm[i]);
-  double t[N];
-  for (int i = 1; i < N; ++i) {  // unit lower: x_i -= sum_{j<i} L_ij x_j
-    for (int j = 0; j < i; ++j) t[j] = a[i][j] * x[j];
-    x[i] -= small_lu_detail::pairwise_sum(t, i);
-  }
-  for (int i = N - 1; i >= 0; --i) {  // upper: x_i = (x_i - sum_{j>i} U_ij x_j) / U_ii
-    const int len = N - 1 - i;
-    if (len > 0) {
-      for (int j = 0; j < len; ++j) t[j] = a[i][i + 1 + j] * x[i + 1 + j];
-      x[i] -= small_lu_detail::pairwise_sum(t, len);
-    }
-    x[i] *= 1.0 / a[i][i];
-  }
+  lu_substitute<N>(a, x);
   Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) out(i) = x[i];
+  return out;
+}
+}  // namespace small_lu_detail
+
+//! x = A^-1 b (see the file comment): the elimination without row exchanges when partial pivoting
+//! keeps the diagonal pivots, the pivoting form otherwise; the same bits either way.
+template <int N>
+Eigen::Matrix<double, N, 1> lu_solve(const Eigen::Matrix<double, N, N>& A, const Eigen::Matrix<double, N, 1>& b) {
+  static_assert(N >= 2 && N <= 8, "lu_solve: 2 <= N <= 8");
+  double a[N][N];
+#pragma GCC unroll 8
+  for (int r = 0; r < N; ++r)
+#pragma GCC unroll 8
+    for (int c = 0; c < N; ++c) a[r][c] = A(r, c);
+  if (!small_lu_detail::lu_without_exchanges<N>(a)) return small_lu_detail::lu_solve_pivoting<N>(A, b);
+  double x[N];
+#pragma GCC unroll 8
+  for (int i = 0; i < N; ++i) x[i] = b(i);
+  small_lu_detail::lu_substitute<N>(a, x);
+  Eigen::Matrix<double, N, 1> out;
+#pragma GCC unroll 8
   for (int i = 0; i < N; ++i) out(i) = x[i];
   return out;
 }
