@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "fdyn/aero/fuselage.hpp"
 
@@ -72,6 +73,60 @@ TEST(AeroFuselage, SymmetryDragAndCrossflowDamping) {
   EXPECT_LT(fuselage_loads(p, k).moment_b.z(), 0.0);
   k.omega_b = Vec3(0, 0.5, 0);
   EXPECT_LT(fuselage_loads(p, k).moment_b.y(), 0.0);
+}
+
+// The two-lane form against one station at a time in station order (the same operations per
+// station, summed as they come): equal bit for bit, for even and odd station counts, in random
+// flows with rotation and an offset CG.
+TEST(AeroFuselage, TwoLaneFormEqualsOneStationAtATime) {
+  std::uint64_t state = 99;
+  auto uni = [&] {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return -1.0 + 2.0 * static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  for (int stations : {4, 5, 23, 24, 39, 40}) {
+    FuselageParams p = body();
+    p.nose_b = Vec3(4.0, 0.3, -0.2);
+    p.stations = stations;
+    p.finalize();
+    for (int trial = 0; trial < 200; ++trial) {
+      AirframeKinematics k;
+      k.v_air_b = Vec3(60.0 * uni(), 20.0 * uni(), 20.0 * uni());
+      k.omega_b = Vec3(uni(), uni(), uni());
+      k.cg_b = Vec3(0.5 * uni(), 0.2 * uni(), 0.2 * uni());
+      k.density = 1.0 + 0.2 * uni();
+      const double rho = k.density;
+      const double dcy = -k.omega_b.z(), dcz = k.omega_b.y();
+      const double pot_per_u = -rho * p.k21, cf_per_c = -0.5 * rho * p.eta_cf * p.cdc;
+      const Vec3 &va = k.v_air_b, &om = k.omega_b;
+      const double ay = p.nose_b.y() - k.cg_b.y(), az = p.nose_b.z() - k.cg_b.z();
+      double fy_sum = 0.0, fz_sum = 0.0, mx = 0.0, my = 0.0, mz = 0.0;
+      for (int i = 0; i < stations; ++i) {
+        const double ax = p.x[i] - k.cg_b.x();
+        const double u = va.x() + (om.y() * az - om.z() * ay);
+        const double cy = va.y() + (om.z() * ax - om.x() * az), cz = va.z() + (om.x() * ay - om.y() * ax);
+        const double c = std::sqrt(cy * cy + cz * cz);
+        const double pot = pot_per_u * u, cf = cf_per_c * c;
+        const double Fy = (pot * (p.dAds[i] * cy + p.A[i] * dcy) + cf * p.w[i] * cy) * p.dx[i];
+        const double Fz = (pot * (p.dAds[i] * cz + p.A[i] * dcz) + cf * p.h[i] * cz) * p.dx[i];
+        fy_sum += Fy;
+        fz_sum += Fz;
+        mx += ay * Fz - az * Fy;
+        my += az * 0.0 - ax * Fz;
+        mz += ax * Fy - ay * 0.0;
+      }
+      const AeroLoads got = fuselage_loads(p, k);
+      // The nose drag added to both forms alike.
+      const Vec3 vc = k.point_velocity(p.nose_b);
+      const Vec3 Fx(-0.5 * rho * p.cx0 * p.frontal_area * vc.norm() * vc.x(), 0.0, 0.0);
+      const Vec3 force = Vec3(0.0, fy_sum, fz_sum) + Fx;
+      const Vec3 moment = Vec3(mx, my, mz) + (p.nose_b - k.cg_b).cross(Fx);
+      for (int j = 0; j < 3; ++j) {
+        ASSERT_EQ(got.force_b(j), force(j)) << stations << " stations, trial " << trial << ", force " << j;
+        ASSERT_EQ(got.moment_b(j), moment(j)) << stations << " stations, trial " << trial << ", moment " << j;
+      }
+    }
+  }
 }
 
 }  // namespace
