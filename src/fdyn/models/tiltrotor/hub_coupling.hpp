@@ -8,6 +8,7 @@
 //! RotorAccelerationResponse), so the body-axis coupling T A B is the sum of (T u_k) (B^T g_k)^T and
 //! the load change A B y is sum_k u_k (g_k . B y): six-vector products instead of 6x6 ones.
 //! tests/unit/test_hub_coupling.cpp compares every map with the dense block matrices.
+#include "fdyn/math/simd.hpp"
 #include "fdyn/math/types.hpp"
 #include "fdyn/rotor/rotor.hpp"
 
@@ -79,10 +80,27 @@ inline void hub_coupling_add(const HubCoupling& h, const RotorAccelerationRespon
 }
 
 //! A B y: the change of the rotor's shaft-axis hub loads for the body accelerations y, given
-//! da = B y (hub_coupling_input).
+//! da = B y (hub_coupling_input). The operations and their order are Eigen's for
+//! dl = sum_k u_k (g_k . da) (the dot products pairwise in two lanes, lanes summed last), written
+//! out in two-lane vectors built from da's elements (its elements are written one at a time; a
+//! vector load of them would wait for the stores).
 inline Vec6 hub_coupling_load_change(const RotorAccelerationResponse& r, const Vec6& da) {
-  Vec6 dl = Vec6::Zero();
-  for (int k = 0; k < r.rank; ++k) dl += r.u.col(k) * r.g.col(k).dot(da);
+  using simd::vd;
+  const vd d01{da(0), da(1)}, d23{da(2), da(3)}, d45{da(4), da(5)};
+  vd l01 = simd::splat(0.0), l23 = l01, l45 = l01;
+  for (int k = 0; k < r.rank; ++k) {
+    const double* g = &r.g(0, k);
+    const double* u = &r.u(0, k);
+    const vd p = simd::load(g) * d01 + (simd::load(g + 2) * d23 + simd::load(g + 4) * d45);
+    const vd s = simd::splat(p[0] + p[1]);
+    l01 = l01 + simd::load(u) * s;
+    l23 = l23 + simd::load(u + 2) * s;
+    l45 = l45 + simd::load(u + 4) * s;
+  }
+  Vec6 dl;
+  simd::store(&dl(0), l01);
+  simd::store(&dl(2), l23);
+  simd::store(&dl(4), l45);
   return dl;
 }
 
