@@ -26,12 +26,40 @@ bool round_scaled(double m, std::uint64_t& n) {
   return true;
 }
 
-//! Writes the `count` decimal digits of n (zero-padded on the left) to p.
-void put_digits(char* p, std::uint64_t n, int count) {
-  for (int i = count - 1; i >= 0; --i) {
-    p[i] = static_cast<char>('0' + n % 10);
-    n /= 10;
+//! The two-digit strings "00" .. "99", concatenated.
+struct DigitPairs {
+  char c[200];
+};
+constexpr DigitPairs make_digit_pairs() {
+  DigitPairs t{};
+  for (int i = 0; i < 100; ++i) {
+    t.c[2 * i] = static_cast<char>('0' + i / 10);
+    t.c[2 * i + 1] = static_cast<char>('0' + i % 10);
   }
+  return t;
+}
+constexpr DigitPairs kDigitPairs = make_digit_pairs();
+
+//! The 8 decimal digits of x < 10^8 (zero-padded on the left) to p, two at a time.
+void put8(char* p, std::uint32_t x) {
+  const std::uint32_t hi = x / 10000, lo = x % 10000;
+  std::memcpy(p, kDigitPairs.c + 2 * (hi / 100), 2);
+  std::memcpy(p + 2, kDigitPairs.c + 2 * (hi % 100), 2);
+  std::memcpy(p + 4, kDigitPairs.c + 2 * (lo / 100), 2);
+  std::memcpy(p + 6, kDigitPairs.c + 2 * (lo % 100), 2);
+}
+
+//! The 16 decimal digits of n < 10^16 (zero-padded on the left) to p.
+void put16(char* p, std::uint64_t n) {
+  put8(p, static_cast<std::uint32_t>(n / 100000000u));
+  put8(p + 8, static_cast<std::uint32_t>(n % 100000000u));
+}
+
+//! Writes the `count` (<= 16) decimal digits of n < 10^count (zero-padded on the left) to p.
+void put_digits(char* p, std::uint64_t n, int count) {
+  char t[16];
+  put16(t, n);
+  std::memcpy(p, t + 16 - count, static_cast<std::size_t>(count));
 }
 
 char* general_fallback(char* buf, double v, int precision) {
@@ -79,33 +107,39 @@ char* format_general(char* buf, double v, int precision) {
     n /= 10;
     ++X;
   }
-  char d[16];
-  put_digits(d, n, P);
+  char t[16];
+  put16(t, n);
+  const char* const d = t + 16 - P;  // the P digits
   int last = P - 1;  // trailing zeros are dropped (%g without '#')
   while (last > 0 && d[last] == '0') --last;
   if (X < -4 || X >= P) {
     *p++ = d[0];
     if (last > 0) {
       *p++ = '.';
-      for (int i = 1; i <= last; ++i) *p++ = d[i];
+      std::memcpy(p, d + 1, static_cast<std::size_t>(last));
+      p += last;
     }
     *p++ = 'e';
     *p++ = X < 0 ? '-' : '+';
     const int ax = X < 0 ? -X : X;
     if (ax >= 100) *p++ = static_cast<char>('0' + ax / 100);
-    *p++ = static_cast<char>('0' + ax / 10 % 10);
-    *p++ = static_cast<char>('0' + ax % 10);
+    std::memcpy(p, kDigitPairs.c + 2 * (ax % 100), 2);
+    p += 2;
   } else if (X >= 0) {
-    for (int i = 0; i <= X; ++i) *p++ = d[i];
+    std::memcpy(p, d, static_cast<std::size_t>(X + 1));
+    p += X + 1;
     if (last > X) {
       *p++ = '.';
-      for (int i = X + 1; i <= last; ++i) *p++ = d[i];
+      std::memcpy(p, d + X + 1, static_cast<std::size_t>(last - X));
+      p += last - X;
     }
   } else {
     *p++ = '0';
     *p++ = '.';
-    for (int i = 0; i < -X - 1; ++i) *p++ = '0';
-    for (int i = 0; i <= last; ++i) *p++ = d[i];
+    std::memset(p, '0', static_cast<std::size_t>(-X - 1));
+    p += -X - 1;
+    std::memcpy(p, d, static_cast<std::size_t>(last + 1));
+    p += last + 1;
   }
   return p;
 }
