@@ -8,10 +8,12 @@
 #include "fdyn/io/errors.hpp"
 #include "fdyn/math/simd_level.hpp"
 #include "fdyn/models/registry.hpp"
+#include "heap_setup.hpp"
 #include "run_output.hpp"
 
 int main(int argc, char** argv) {
   using namespace fdyn::cli;
+  set_up_heap();  // before any work (heap_setup.hpp)
   CLI::App app{"fdyn - flight dynamics toolkit (tiltrotor, high-angle-of-attack, generic rigid body)\n"
                "Axes: GOST 20058 (body X forward, Y up, Z right); SI inside, degrees in files and outputs.",
                "fdyn"};
