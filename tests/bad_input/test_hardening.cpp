@@ -444,4 +444,14 @@ TEST(InputChecks, SecondDocumentAndTrailingTextAreToldApart) {
   const std::string junk = message(",]");
   EXPECT_TRUE(has(junk, "not valid YAML/JSON")) << junk;
   EXPECT_FALSE(has(junk, "second YAML document")) << junk;
+  // Texts where a first document ends before the text does, each found by the second parse (the
+  // root indented, so that a line in column 0 starts another document; a document-end marker with
+  // text after it; a flow root followed by another; CR line breaks), and a block mapping in
+  // column 0 without markers, which is one document.
+  EXPECT_TRUE(has(message("  a: 1\nb: 2\n"), "not valid YAML/JSON: unexpected text after the end of the document"))
+      << message("  a: 1\nb: 2\n");
+  EXPECT_TRUE(has(message("a: 1\n... x\n"), "f.yaml:2")) << message("a: 1\n... x\n");
+  EXPECT_TRUE(has(message("{a: 1} {b: 2}"), "unexpected text after the end of the document")) << message("{a: 1} {b: 2}");
+  EXPECT_TRUE(has(message("a: 1\r---\rb: 2\r"), "f.yaml")) << message("a: 1\r---\rb: 2\r");
+  EXPECT_EQ(message("a: 1\nb: [1,\n2]\nc: {d: 3}\n# ---\n"), "no error");
 }

@@ -111,16 +111,42 @@ class DocumentCounter : public YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
+//! Whether the text, whose first document has the root `root`, can hold no second document, known
+//! without parsing it again: the root is a block mapping starting in column 0, which yaml-cpp
+//! closes only at a document marker or at the end of the stream (a block collection ends at a
+//! line indented less than itself, and none is indented less than column 0), and no line starts
+//! with a marker ('---', '...') or a directive ('%'). Any text where this is not plain (a NUL
+//! byte or a byte-order mark: another encoding; a Unicode line or paragraph separator or NEL,
+//! which may count as line breaks) is left to the second parse.
+bool single_document_evident(const YAML::Node& root, const std::string& text) {
+  if (!root.IsMap() || root.Style() != YAML::EmitterStyle::Block || root.Mark().column != 0) return false;
+  if (text.find('\0') != std::string::npos) return false;
+  for (const char* other : {"\xEF\xBB\xBF", "\xFE\xFF", "\xFF\xFE"})
+    if (text.rfind(other, 0) == 0) return false;
+  for (const char* brk : {"\xC2\x85", "\xE2\x80\xA8", "\xE2\x80\xA9"})
+    if (text.find(brk) != std::string::npos) return false;
+  for (std::size_t p = 0; p < text.size();) {  // p: the start of a line
+    if (text[p] == '%' || text.compare(p, 3, "---") == 0 || text.compare(p, 3, "...") == 0) return false;
+    const std::size_t br = text.find_first_of("\r\n", p);
+    if (br == std::string::npos) break;
+    p = br + 1;
+  }
+  return true;
+}
+
 YAML::Node parse_one_document(const std::string& text, const std::string& origin) {
   YAML::Node root;
   DocumentCounter counter;
   try {
     root = YAML::Load(text);
     // A second document ('---'): at most two passes of the event parser. yaml-cpp's LoadAll
-    // never returns on some malformed input (e.g. ",]"); a bounded count always does.
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+    // never returns on some malformed input (e.g. ",]"); a bounded count always does. Not needed
+    // where the first document plainly reaches the end of the text.
+    if (!single_document_evident(root, text)) {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+      }
     }
   } catch (const YAML::Exception& e) {
     throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML/JSON: " + e.msg);
