@@ -37,7 +37,17 @@ void set_up_heap() {
   if (before == reinterpret_cast<char*>(-1) || after <= before) return;  // not a brk heap (another allocator)
   const auto lo = (reinterpret_cast<std::uintptr_t>(before) + kHugePage - 1) & ~(kHugePage - 1);
   const auto hi = reinterpret_cast<std::uintptr_t>(after) & ~(kHugePage - 1);
-  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);  // advice: a refusal changes nothing
+  if (hi <= lo || madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) != 0) return;  // (advice: may be refused)
+  // The heap's free top starts below the first huge page, and growing the heap wrote a chunk header
+  // in that page's range (which then stays in small pages): one block from the free top up to the
+  // second huge page, kept for the whole run and never written (address space only), so that the
+  // run's allocations start on huge pages.
+  const auto top = reinterpret_cast<std::uintptr_t>(after) - mallinfo2().keepcost;
+  const std::uintptr_t start = lo + kHugePage;
+  constexpr std::uintptr_t kChunkHeader = 2 * sizeof(std::size_t);
+  if (hi > start && start > top + 2 * kChunkHeader) {
+    [[maybe_unused]] void* volatile below_huge_pages = std::malloc(start - top - kChunkHeader);  // (not freed)
+  }
 #endif
 }
 
