@@ -55,11 +55,12 @@ void put16(char* p, std::uint64_t n) {
   put8(p + 8, static_cast<std::uint32_t>(n % 100000000u));
 }
 
-//! Writes the `count` (<= 16) decimal digits of n < 10^count (zero-padded on the left) to p.
+//! Writes the `count` (<= 16) decimal digits of n < 10^count (zero-padded on the left) to p, as
+//! 16 bytes (a fixed-size copy; the bytes past the digits are to be overwritten or ignored).
 void put_digits(char* p, std::uint64_t n, int count) {
-  char t[16];
+  char t[32] = {};
   put16(t, n);
-  std::memcpy(p, t + 16 - count, static_cast<std::size_t>(count));
+  std::memcpy(p, t + 16 - count, 16);
 }
 
 char* general_fallback(char* buf, double v, int precision) {
@@ -107,7 +108,11 @@ char* format_general(char* buf, double v, int precision) {
     n /= 10;
     ++X;
   }
-  char t[16];
+  // The digits, then room for the fixed-size copies below: pieces of up to 15 characters are
+  // copied as 16 bytes (no variable-length copy, which compiles to `rep movsb`, slow to start);
+  // the bytes past a piece's end are overwritten or lie past the returned end, within the
+  // kNumberBufferSize bytes the caller provides.
+  char t[32] = {};
   put16(t, n);
   const char* const d = t + 16 - P;  // the P digits
   int last = P - 1;  // trailing zeros are dropped (%g without '#')
@@ -116,7 +121,7 @@ char* format_general(char* buf, double v, int precision) {
     *p++ = d[0];
     if (last > 0) {
       *p++ = '.';
-      std::memcpy(p, d + 1, static_cast<std::size_t>(last));
+      std::memcpy(p, d + 1, 16);
       p += last;
     }
     *p++ = 'e';
@@ -126,19 +131,19 @@ char* format_general(char* buf, double v, int precision) {
     std::memcpy(p, kDigitPairs.c + 2 * (ax % 100), 2);
     p += 2;
   } else if (X >= 0) {
-    std::memcpy(p, d, static_cast<std::size_t>(X + 1));
+    std::memcpy(p, d, 16);
     p += X + 1;
     if (last > X) {
       *p++ = '.';
-      std::memcpy(p, d + X + 1, static_cast<std::size_t>(last - X));
+      std::memcpy(p, d + X + 1, 16);
       p += last - X;
     }
   } else {
     *p++ = '0';
     *p++ = '.';
-    std::memset(p, '0', static_cast<std::size_t>(-X - 1));
+    std::memcpy(p, "0000", 4);  // -X - 1 <= 3 of them
     p += -X - 1;
-    std::memcpy(p, d, static_cast<std::size_t>(last + 1));
+    std::memcpy(p, d, 16);
     p += last + 1;
   }
   return p;
