@@ -24,8 +24,12 @@ add_compile_options(-fno-math-errno)
 # strip-kernel inputs, the 6x6 coupling matrices) its start-up costs more than the stores. Up to
 # 512 bytes the zeroing is inlined as a loop of 16-byte stores, beyond that it calls memset
 # (measured: the five tiltrotor cases 6 % faster, the same results bit for bit; docs/benchmarks.md).
+# Copies the same way: a copy of a few elements whose count is known only at run time (a filter's
+# state, a piece of a formatted number) compiled to `rep movs`, slow to start; now a loop of
+# 16-byte moves up to 512 bytes and a call to memcpy beyond (or for an unknown size).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  add_compile_options(-mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign)
+  add_compile_options(-mmemset-strategy=vector_loop:512:noalign,libcall:-1:noalign
+                      -mmemcpy-strategy=vector_loop:512:noalign,libcall:-1:noalign)
 endif()
 # GCC 12 reports false -Wrestrict positives inside libstdc++ string code (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
