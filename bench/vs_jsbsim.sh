@@ -130,7 +130,9 @@ try:
     wall_us = 1e6 * wall / evals
     rest = f"everything else (airframe, coupling, controller, integrator, start-up, output files): now {wall_us - rotor_us:.2f} us per evaluation; "
     if budget_us > rotor_us:
-        rest += f"to match JSBSim it may take {budget_us - rotor_us:.2f} us ({(wall_us - rotor_us) / (budget_us - rotor_us):.1f}x less)"
+        need = (wall_us - rotor_us) / (budget_us - rotor_us)
+        rest += f"to match JSBSim it may take {budget_us - rotor_us:.2f} us "
+        rest += f"({need:.2f}x less)" if need > 1.0 else f"(already within it: {100 * (1.0 - need):.0f} % to spare)"
     else:
         rest += "to match JSBSim nothing is left for it (the rotors alone take more)"
     print(rest)
