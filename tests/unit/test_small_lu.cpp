@@ -9,6 +9,15 @@
 namespace fdyn {
 namespace {
 
+//! Uniform numbers in [-1, 1) from a xorshift generator (the same draws on every machine).
+struct Uniform {
+  std::uint64_t state;
+  double operator()() {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return -1.0 + 2.0 * static_cast<double>(state >> 11) / 9007199254740992.0;
+  }
+};
+
 // Reference: Eigen's PartialPivLU, whose steps lu_solve follows, multiplying by the pivots'
 // reciprocals where Eigen divides: over random well- and badly-scaled 6x6 and 3x3 systems the two
 // solutions agree to 16 N eps times the condition number kappa_inf = |A|_inf |A^-1|_inf (the
@@ -18,11 +27,7 @@ template <int N>
 void check_against_eigen(int trials) {
   using M = Eigen::Matrix<double, N, N>;
   using V = Eigen::Matrix<double, N, 1>;
-  std::uint64_t state = 777;
-  auto uni = [&] {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return -1.0 + 2.0 * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  Uniform uni{777};
   for (int t = 0; t < trials; ++t) {
     M A;
     V b;
@@ -50,11 +55,7 @@ template <int N>
 void check_paths_agree(int trials) {
   using M = Eigen::Matrix<double, N, N>;
   using V = Eigen::Matrix<double, N, 1>;
-  std::uint64_t state = 4242;
-  auto uni = [&] {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return -1.0 + 2.0 * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  Uniform uni{4242};
   int kept = 0;
   for (int t = 0; t < trials; ++t) {
     M A = M::Zero();
