@@ -10,7 +10,8 @@
 //!    process runs (memory freed after loading serves the history and the result files);
 //!  - grows the heap in large steps and marks it for transparent huge pages (2 MB pages, where the
 //!    system allows them: /sys/kernel/mm/transparent_hugepage/enabled "madvise" or "always"), one
-//!    fault per 2 MB.
+//!    fault per 2 MB; the allocations that follow start on the second huge page of the grown range
+//!    (the first was written to while growing it, and stays in small pages).
 //! Elsewhere (other C libraries, sanitizer allocators, huge pages disabled) it changes nothing.
 //! Results do not depend on it (docs/benchmarks.md gives the effect on run times).
 namespace fdyn::cli {
