@@ -279,5 +279,32 @@ TEST(TiltrotorNacelleEnds, StoredEndTermsEqualTheDirectEvaluation) {
   }
 }
 
+// More vertical tails than a vehicle file may give (parameters made in code): the fins' loads are
+// the same fins' loads added up, six of them three times the two of the file (to round-off), with
+// the first four of the six in the tails' common strip-kernel call and the others one at a time.
+TEST(TiltrotorTails, MoreFinsThanTheFileLimitAreAllEvaluated) {
+  const TiltrotorParams p = read_tiltrotor_params(ConfigNode::load_file(test::kTiltrotorFile));
+  ASSERT_EQ(p.fins.size(), 2u);
+  TiltrotorParams six = p;
+  for (int copy = 0; copy < 2; ++copy) six.fins.insert(six.fins.end(), p.fins.begin(), p.fins.end());
+  const TiltrotorVehicle v(p), w(six);
+  Environment env;
+  InitialCondition ic;
+  ic.position_g = Vec3(0.0, 100.0, 0.0);
+  ic.velocity_b = Vec3(40.0, 1.0, 4.0);  // sideslip: the fins carry load
+  Vec x = v.initial_state(ic, env);
+  x(rb::kOmega) = 0.1;
+  x(rb::kOmega + 1) = -0.2;
+  const Vec u = v.default_input();
+  TiltrotorEval ev, ew;
+  v.evaluate(0.0, x, u, env, ev, nullptr);
+  w.evaluate(0.0, x, u, env, ew, nullptr);
+  ASSERT_GT(ev.fins.force_b.norm(), 1.0);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_NEAR(ew.fins.force_b(j), 3.0 * ev.fins.force_b(j), 1e-12 * ev.fins.force_b.norm());
+    EXPECT_NEAR(ew.fins.moment_b(j), 3.0 * ev.fins.moment_b(j), 1e-12 * ev.fins.moment_b.norm());
+  }
+}
+
 }  // namespace
 }  // namespace fdyn

@@ -292,14 +292,16 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   const AeroAngles aa = aero_angles(v_air_b);
   SurfaceFlow ff = tf;
   ff.alpha_shift = (p_.sidewash_factor - 1.0) * aa.beta;  // sidewash (DATCOM 5.6.1.1)
-  // The tail surfaces in one strip-kernel call (their strips' chains overlap), in file order.
+  // The tail surfaces in one strip-kernel call (their strips' chains overlap), in file order; fins
+  // beyond the file's limit (parameters made in code) one at a time after them.
   const LiftingSurfaceParams* tails[1 + kMaxFins];
   const SurfaceFlow* tail_flows[1 + kMaxFins];
   SurfaceResult tail_results[1 + kMaxFins];
-  const int n_tails = 1 + static_cast<int>(p_.fins.size());
+  const std::size_t n_batched_fins = std::min(p_.fins.size(), static_cast<std::size_t>(kMaxFins));
+  const int n_tails = 1 + static_cast<int>(n_batched_fins);
   tails[0] = &p_.htail;
   tail_flows[0] = &tf;
-  for (std::size_t i = 0; i < p_.fins.size(); ++i) {
+  for (std::size_t i = 0; i < n_batched_fins; ++i) {
     tails[1 + i] = &p_.fins[i];
     tail_flows[1 + i] = &ff;
   }
@@ -307,6 +309,7 @@ void TiltrotorVehicle::evaluate(double t, const Vec& x, const Vec& u, const Envi
   e.htail = tail_results[0].loads;
   e.fins = AeroLoads{};
   for (int i = 1; i < n_tails; ++i) e.fins += tail_results[i].loads;
+  for (std::size_t i = n_batched_fins; i < p_.fins.size(); ++i) e.fins += surface_loads(p_.fins[i], k, ff).loads;
   e.fuselage = fuselage_loads(p_.fuselage, k);
   e.nacelles = AeroLoads{};
   for (int side = 0; side < 2; ++side) {
