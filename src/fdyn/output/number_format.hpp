@@ -14,7 +14,9 @@
 
 namespace fdyn {
 
-//! Longest text written by format_general / format_fixed (with the fixed magnitude limit below).
+//! Bytes format_general / format_fixed may write from buf on: the longest text (with the fixed
+//! magnitude limit below) and the pieces copied in fixed 16-byte blocks. Bytes past the returned
+//! end may have been written (scratch), always within these.
 inline constexpr std::size_t kNumberBufferSize = 48;
 
 //! Writes v as printf("%.<precision>g") would (precision 1..15) into buf (at least
