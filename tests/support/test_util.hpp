@@ -2,6 +2,7 @@
 //! Helpers shared by tests: temporary folders, writing small input files, running the CLI.
 #include "fdyn/build_info.hpp"
 #include "fdyn/test_paths.hpp"
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,18 @@
 #include <string>
 
 namespace fdyn::test {
+
+//! Uniform numbers from a xorshift generator: the same draws on every machine and library.
+struct Uniform {
+  std::uint64_t state;
+  //! In [a, b).
+  double operator()(double a, double b) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return a + (b - a) * static_cast<double>(state >> 11) / 9007199254740992.0;
+  }
+  //! In [-1, 1).
+  double operator()() { return (*this)(-1.0, 1.0); }
+};
 
 //! A fresh temporary folder, removed when the object dies.
 class TempDir {

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "fdyn/aero/fuselage.hpp"
+#include "../support/test_util.hpp"
 
 namespace fdyn {
 namespace {
@@ -79,11 +80,7 @@ TEST(AeroFuselage, SymmetryDragAndCrossflowDamping) {
 // station, summed as they come): equal bit for bit, for even and odd station counts, in random
 // flows with rotation and an offset CG.
 TEST(AeroFuselage, TwoLaneFormEqualsOneStationAtATime) {
-  std::uint64_t state = 99;
-  auto uni = [&] {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return -1.0 + 2.0 * static_cast<double>(state >> 11) / 9007199254740992.0;
-  };
+  test::Uniform uni{99};
   for (int stations : {4, 5, 23, 24, 39, 40}) {
     FuselageParams p = body();
     p.nose_b = Vec3(4.0, 0.3, -0.2);

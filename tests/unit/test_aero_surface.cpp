@@ -8,6 +8,7 @@
 #include "fdyn/aero/airfoil.hpp"
 #include "fdyn/aero/interference.hpp"
 #include "fdyn/aero/lifting_surface.hpp"
+#include "../support/test_util.hpp"
 
 namespace fdyn {
 namespace {
@@ -235,14 +236,7 @@ TEST(AeroSurface, RotorWashSeenByStripsUnderTheRotor) {
   EXPECT_GT(washed.loads.force_b.y(), base.loads.force_b.y());
 }
 
-// Uniform numbers in [a, b) from a xorshift generator: deterministic, no library dependence.
-struct Uniform {
-  std::uint64_t state;
-  double operator()(double a, double b) {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return a + (b - a) * static_cast<double>(state >> 11) / 9007199254740992.0;
-  }
-};
+using test::Uniform;
 
 // Two random rotor wakes beside a wing (hub, direction, radius, wash velocity), with a disk normal
 // (skewed wake) when `skewed`.

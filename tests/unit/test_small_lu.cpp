@@ -5,18 +5,12 @@
 #include <limits>
 
 #include "fdyn/math/small_lu.hpp"
+#include "../support/test_util.hpp"
 
 namespace fdyn {
 namespace {
 
-//! Uniform numbers in [-1, 1) from a xorshift generator (the same draws on every machine).
-struct Uniform {
-  std::uint64_t state;
-  double operator()() {
-    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
-    return -1.0 + 2.0 * static_cast<double>(state >> 11) / 9007199254740992.0;
-  }
-};
+using test::Uniform;
 
 // Reference: Eigen's PartialPivLU, whose steps lu_solve follows, multiplying by the pivots'
 // reciprocals where Eigen divides: over random well- and badly-scaled 6x6 and 3x3 systems the two
